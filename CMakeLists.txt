@@ -94,6 +94,10 @@ if(SPHSOLID_NATIVE)
     set(SPHSOLID_ARCH_FLAGS -march=native)
   endif()
 endif()
+# the pair loop of `loop full` vectorises only if sqrt need not set errno and floating-point
+# operations may be executed speculatively (nothing here reads errno or traps on FP
+# exceptions; results are the same IEEE operations, no reassociation)
+list(APPEND SPHSOLID_ARCH_FLAGS -fno-math-errno -fno-trapping-math)
 
 # ---------------------------------------------------------------------------
 # the physics: pure C++ with Eigen, no LAMMPS

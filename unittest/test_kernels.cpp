@@ -10,6 +10,7 @@
 
 #include <Eigen/Core>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
@@ -292,7 +293,8 @@ TEST_P(LatticeTest, PartitionOfUnityAndLinearGradient)
 {
   const auto &p = GetParam();
   const SmoothingKernel k(p.kind, p.dim);
-  const Eigen::Vector3d kvec = p.dim == 3 ? Eigen::Vector3d(0.3, -1.7, 2.2) : Eigen::Vector3d(0.3, -1.7, 0.0);
+  const Eigen::Vector3d kvec = p.dim == 3 ? Eigen::Vector3d(0.3, -1.7, 2.2)
+                                          : Eigen::Vector3d(0.3, -1.7, 0.0);
   const auto s = lattice_sums(k, 1.0, p.h_over_dx, kvec);
   /* the sums are dimensionless: an SI-sized lattice gives the same numbers.  The
      spacing is a power of two so that the scaled positions are exact: with the
@@ -344,14 +346,29 @@ TEST_P(LatticeTest, PartitionOfUnityAndLinearGradient)
    surface term 9 e^-9/(1 - e^-9) = 1.1e-3 (2d), 2.5e-3 (3d) in the continuum,
    more on the lattice.  Wendland C2 with only 2.6 dx of support has the
    known poor zeroth moment of that kernel at low neighbour counts. */
-INSTANTIATE_TEST_SUITE_P(
-    Kernels, LatticeTest,
-    testing::Values(LatticeCase{KernelKind::GAUSSIAN, 2, 1.0, 2e-4, 1e-2},
-                    LatticeCase{KernelKind::GAUSSIAN, 3, 1.0, 1e-3, 1.5e-2},
-                    LatticeCase{KernelKind::WENDLAND, 2, 1.3, 2.5e-2, 5e-2},
-                    LatticeCase{KernelKind::WENDLAND, 3, 1.3, 2e-2, 5e-2},
-                    LatticeCase{KernelKind::CUBIC, 2, 1.3, 2e-4, 2.5e-2},
-                    LatticeCase{KernelKind::CUBIC, 3, 1.3, 6e-3, 1.5e-2}),
-    lattice_name);
+INSTANTIATE_TEST_SUITE_P(Kernels, LatticeTest,
+                         testing::Values(LatticeCase{KernelKind::GAUSSIAN, 2, 1.0, 2e-4, 1e-2},
+                                         LatticeCase{KernelKind::GAUSSIAN, 3, 1.0, 1e-3, 1.5e-2},
+                                         LatticeCase{KernelKind::WENDLAND, 2, 1.3, 2.5e-2, 5e-2},
+                                         LatticeCase{KernelKind::WENDLAND, 3, 1.3, 2e-2, 5e-2},
+                                         LatticeCase{KernelKind::CUBIC, 2, 1.3, 2e-4, 2.5e-2},
+                                         LatticeCase{KernelKind::CUBIC, 3, 1.3, 6e-3, 1.5e-2}),
+                         lattice_name);
 
 INSTANTIATE_TEST_SUITE_P(Kernels, KernelTest, testing::ValuesIn(ALL_KERNELS), case_name);
+
+// the inline exp of the Gaussian against the library's, over and beyond -q^2 for q < 3
+TEST(ExpNonPositive, WithinTwoUlpOfStdExp)
+{
+  double worst = 0.0;
+  const int n = 200000;
+  for (int k = 0; k <= n; ++k) {
+    const double x = -9.0 * k / n;
+    const double ref = std::exp(x);
+    worst = std::max(worst, std::fabs(exp_nonpositive(x) - ref) / ref);
+  }
+  EXPECT_LE(worst, 2.0 * 2.220446049250313e-16);
+  for (const double x : {0.0, -1.0e-300, -0.5 * std::log(2.0), -std::log(2.0), -30.0, -700.0})
+    EXPECT_NEAR(exp_nonpositive(x) / std::exp(x), 1.0, 4.5e-16) << "x = " << x;
+  EXPECT_EQ(exp_nonpositive(0.0), 1.0);
+}

@@ -60,9 +60,9 @@ static inline int partner(const int *jlist, int jnum, int jj, int i)
 PairSPHSolid::PairSPHSolid(LAMMPS *lmp) :
     Pair(lmp), kernel_kind(KernelKind::GAUSSIAN), h_global(0.0), astress_eps(0.0), rz(false),
     htype(nullptr), hpair(nullptr), coupled(nullptr), comm_mode(COMM_STATE), nmax(0),
-    pressure(nullptr), impedance(nullptr), soundspeed(nullptr), spacing(nullptr), inv_rho(nullptr),
-    volume(nullptr), pmass(nullptr), intact(nullptr), vgrad(nullptr), sums(nullptr),
-    astress(nullptr), threaded(false)
+    pressure(nullptr), soundspeed(nullptr), spacing(nullptr), intact(nullptr), vgrad(nullptr),
+    sums(nullptr), astress(nullptr), threaded(false), loop_full_wanted(true), loop_full(false),
+    uniform_pairs(false)
 {
   restartinfo = 0;
   single_enable = 0;
@@ -82,12 +82,8 @@ PairSPHSolid::~PairSPHSolid()
     memory->destroy(hpair);
   }
   memory->destroy(pressure);
-  memory->destroy(impedance);
   memory->destroy(soundspeed);
   memory->destroy(spacing);
-  memory->destroy(inv_rho);
-  memory->destroy(volume);
-  memory->destroy(pmass);
   memory->destroy(intact);
   memory->destroy(vgrad);
   memory->destroy(sums);
@@ -122,35 +118,39 @@ void PairSPHSolid::compute(int eflag, int vflag)
       for (int k = 0; k < HybridSensor::NSUMS; k++) sums[i][k] = 0.0;
   }
 
-  // threads (the /omp style) each sum into a private buffer, thread 0 into the atom arrays;
-  // per-atom virial tallies are not thread safe, so that case runs on one thread
+  // threads (the /omp style): with `loop full` each writes only its own atoms; with
+  // `loop half` each sums into a private buffer, thread 0 into the atom arrays.
+  // Per-atom virial tallies are not thread safe, so that case runs on one thread
 #if defined(_OPENMP)
   const int nthreads = (threaded && !vflag_either) ? std::max(1, comm->nthreads) : 1;
 #else
   const int nthreads = 1;
 #endif
+  if ((int) batches.size() < nthreads) batches.resize(nthreads);
+  if (loop_full) find_uniform_pairs();
   if (nall > 0) {
     const int inum = list->inum;
     const PairSink direct{atom->f[0], state.rate[0], SPHSolidState::NRATE, vgrad[0],
                           use_sensor ? sums[0] : nullptr};
     if (nthreads == 1) {
-      pair_loop(0, inum, direct);
+      pair_loop(0, inum, direct, batches[0]);
     } else {
-      grow_thread_buffers(nthreads, nall);
+      if (!loop_full) grow_thread_buffers(nthreads, nall);
 #if defined(_OPENMP)
 #pragma omp parallel num_threads(nthreads)
 #endif
       {
         const int t = thread_index();
         const int chunk = (inum + nthreads - 1) / nthreads;
-        const PairSink sink = (t == 0) ? direct : thread_sink(t, nall);
-        pair_loop(std::min(inum, t * chunk), std::min(inum, (t + 1) * chunk), sink);
+        const PairSink sink = (t == 0 || loop_full) ? direct : thread_sink(t, nall);
+        pair_loop(std::min(inum, t * chunk), std::min(inum, (t + 1) * chunk), sink, batches[t]);
       }
-      reduce_thread_buffers(nthreads, nall, direct);
+      if (!loop_full) reduce_thread_buffers(nthreads, nall, direct);
     }
   }
 
-  if (newton_pair) {
+  // `loop full` wrote nothing to ghost atoms
+  if (newton_pair && !loop_full) {
     comm_mode = COMM_RATES;
     comm->reverse_comm(this, NREVERSE + (use_sensor ? (int) HybridSensor::NSUMS : 0));
   }
@@ -160,35 +160,71 @@ void PairSPHSolid::compute(int eflag, int vflag)
 }
 
 /* ----------------------------------------------------------------------
-   discontinuity-sensor sums of one pair (i, j) with kernel value w
+   pair helpers on the packed atom state
 ------------------------------------------------------------------------- */
 
-SPHSOLID_ALWAYS_INLINE void PairSPHSolid::sensor_pair(int i, int j, double w, const Vector3d &dv,
-                                                      double *sums_i, double *sums_j, bool image)
+using PairAtom = PairSPHSolid::PairAtom;
+
+// the traction sigma e on the plane normal to e, sigma in Voigt order
+static SPHSOLID_ALWAYS_INLINE Vector3d traction(const double *s, const Vector3d &e)
 {
-  const double dp = pressure[j] - pressure[i];
-  const double *si = state.s[i], *sj = state.s[j];
-  const double ki = intact[i], kj = intact[j];
+  return Vector3d(s[0] * e[0] + s[3] * e[1] + s[4] * e[2], s[3] * e[0] + s[1] * e[1] + s[5] * e[2],
+                  s[4] * e[0] + s[5] * e[1] + s[2] * e[2]);
+}
+
+// an atom as its neighbour sees its mirror image across the axis (geometry rz)
+static SPHSOLID_ALWAYS_INLINE PairAtom reflected(const PairAtom &a)
+{
+  PairAtom b = a;
+  b.v[0] = -a.v[0];
+  b.sigma[3] = -a.sigma[3];
+  b.sigma[4] = -a.sigma[4];
+  return b;
+}
+
+/* discontinuity-sensor sums of the pair (i, j): i's into sums_i with weight w_i,
+   j's into sums_j (unless null) with weight w_j.  aj is j as i sees it: for a
+   mirror image (geometry rz) the reflected j, and j then sees the image of i,
+   whose differences are the reflected ones. */
+static SPHSOLID_ALWAYS_INLINE void sensor_pair(const PairAtom &ai, const PairAtom &aj, double w_i,
+                                               double w_j, double *sums_i, double *sums_j,
+                                               bool image)
+{
+  const Vector3d dv(aj.v[0] - ai.v[0], aj.v[1] - ai.v[1], aj.v[2] - ai.v[2]);
   double dsigma[6];
-  double sj_image[6];
-  if (image) {
-    // j is the mirror image of j across the axis (geometry rz)
-    Axisymmetric::reflect_voigt(sj, sj_image);
-    sj = sj_image;
-  }
-  for (int c = 0; c < 6; c++) dsigma[c] = kj * sj[c] - ki * si[c] - (c < 3 ? dp : 0.0);
+  for (int c = 0; c < 6; c++) dsigma[c] = aj.sigma[c] - ai.sigma[c];
   if (!image) {
-    HybridSensor::accumulate_pair(sums_i, volume[j] * w, sums_j, volume[i] * w, dv, dsigma);
+    HybridSensor::accumulate_pair(sums_i, w_i, sums_j, w_j, dv, dsigma);
     return;
   }
-  // j sees the image of i: the reflected differences
-  HybridSensor::accumulate_pair(sums_i, volume[j] * w, nullptr, 0.0, dv, dsigma);
+  HybridSensor::accumulate_pair(sums_i, w_i, nullptr, 0.0, dv, dsigma);
   if (!sums_j) return;
   double dsigma_j[6];
   for (int c = 0; c < 6; c++) dsigma[c] = -dsigma[c];
   Axisymmetric::reflect_voigt(dsigma, dsigma_j);
-  HybridSensor::accumulate_pair(sums_j, volume[i] * w, nullptr, 0.0, -Axisymmetric::reflect(dv),
-                                dsigma_j);
+  HybridSensor::accumulate_pair(sums_j, w_j, nullptr, 0.0, -Axisymmetric::reflect(dv), dsigma_j);
+}
+
+void PairSPHSolid::find_uniform_pairs()
+{
+  const int n = atom->ntypes;
+  const SmoothingKernel::Scale &k11 = kscale[(n + 1) + 1];
+  uniform_pairs = true;
+  for (int a = 1; a <= n; a++)
+    for (int b = 1; b <= n; b++) {
+      const SmoothingKernel::Scale &k = kscale[a * (n + 1) + b];
+      uniform_pairs &= coupled[a][b] == COUPLED_CONTINUUM && cutsq[a][b] == cutsq[1][1] &&
+          hpair[a][b] == hpair[1][1] && k.inv_h == k11.inv_h && k.amp == k11.amp;
+    }
+}
+
+void PairSPHSolid::NeighbourBatch::reserve(int n)
+{
+  if (capacity >= n) return;
+  capacity = n;
+  data.assign((size_t) NCOLUMNS * capacity, 0.0);
+  j.assign(capacity, 0);
+  filled_inv_h = 0.0;
 }
 
 /* ----------------------------------------------------------------------
@@ -196,8 +232,23 @@ SPHSOLID_ALWAYS_INLINE void PairSPHSolid::sensor_pair(int i, int j, double w, co
    rates of density, energy, velocity gradient (and sensor sums) into `out`
 ------------------------------------------------------------------------- */
 
-void PairSPHSolid::pair_loop(int iifrom, int iito, const PairSink &out)
+void PairSPHSolid::pair_loop(int iifrom, int iito, const PairSink &out, NeighbourBatch &nb)
 {
+  if (loop_full) {
+    switch (scheme.scheme) {
+      case Scheme::NONE:
+        return pair_loop_full_kernel<Scheme::NONE>(iifrom, iito, out, nb);
+      case Scheme::VISCOUS:
+        return pair_loop_full_kernel<Scheme::VISCOUS>(iifrom, iito, out, nb);
+      case Scheme::RIEMANN:
+        return pair_loop_full_kernel<Scheme::RIEMANN>(iifrom, iito, out, nb);
+      case Scheme::HYBRIDIZED:
+        return pair_loop_full_kernel<Scheme::HYBRIDIZED>(iifrom, iito, out, nb);
+      case Scheme::HYBRID:
+      default:
+        return pair_loop_full_kernel<Scheme::HYBRID>(iifrom, iito, out, nb);
+    }
+  }
   // the mirror images of geometry rz are a branch in every pair: compiled only
   // where they are used (they cost cartesian runs a fifth of the pair loop)
   if (rz)
@@ -206,39 +257,267 @@ void PairSPHSolid::pair_loop(int iifrom, int iito, const PairSink &out)
     pair_loop_geometry<false>(iifrom, iito, out);
 }
 
+template <Scheme S>
+void PairSPHSolid::pair_loop_full_kernel(int iifrom, int iito, const PairSink &out,
+                                         NeighbourBatch &nb)
+{
+  switch (kernel.kind()) {
+    case KernelKind::GAUSSIAN:
+      return pair_loop_full<S, KernelKind::GAUSSIAN>(iifrom, iito, out, nb);
+    case KernelKind::WENDLAND:
+      return pair_loop_full<S, KernelKind::WENDLAND>(iifrom, iito, out, nb);
+    case KernelKind::CUBIC:
+    default:
+      return pair_loop_full<S, KernelKind::CUBIC>(iifrom, iito, out, nb);
+  }
+}
+
+/* `loop full`: atom i's side of the pair equations (sph_contact.h) for all its
+   neighbours j.  First the neighbours within the cutoff are gathered into nb,
+   then one loop without branches over them, which the compiler vectorises;
+   nothing is written to j.  The pair flux is the same function of the two
+   states whichever atom computes it, so momentum is conserved to round-off. */
+template <Scheme S, KernelKind K>
+void PairSPHSolid::pair_loop_full(int iifrom, int iito, const PairSink &out, NeighbourBatch &nb)
+{
+  constexpr bool SENSOR = S == Scheme::HYBRID;
+  constexpr int NS = HybridSensor::NSUMS;
+  double **x = atom->x;
+  const int *type = atom->type;
+  const int ntypes1 = atom->ntypes + 1;
+  const bool tally = vflag_either;
+  const SchemeSettings sch = scheme;
+  const SmoothingKernel kern = kernel;
+  const double fixed_chi = scheme.pair_chi(0.0, 0.0);
+  const bool uniform = uniform_pairs;
+  const double *x0 = x[0];
+  const PairAtom *pa = pair_atoms.data();
+  const int *ilist = list->ilist;
+  const int *numneigh = list->numneigh;
+  int **firstneigh = list->firstneigh;
+
+  for (int ii = iifrom; ii < iito; ii++) {
+    const int i = ilist[ii];
+    const int itype = type[i];
+    if (!material(itype)) continue;
+    const PairAtom ai = pa[i];
+    const double xi0 = x[i][0], xi1 = x[i][1], xi2 = x[i][2];
+    const int *coupled_i = coupled[itype];
+    const double *cutsq_i = cutsq[itype];
+    const double *h_i = hpair[itype];
+    const SmoothingKernel::Scale *kscale_i = &kscale[itype * ntypes1];
+
+    const int *jlist = firstneigh[i];
+    const int jnum = numneigh[i];
+    nb.reserve(jnum);
+    double *__restrict ndx = nb.column(NeighbourBatch::DX);
+    double *__restrict ndy = nb.column(NeighbourBatch::DY);
+    double *__restrict ndz = nb.column(NeighbourBatch::DZ);
+    double *__restrict nr2 = nb.column(NeighbourBatch::R2);
+    double *__restrict ninv_h = nb.column(NeighbourBatch::INV_H);
+    double *__restrict namp = nb.column(NeighbourBatch::AMP);
+    double *__restrict nh = nb.column(NeighbourBatch::H);
+    double *__restrict nfx = nb.column(NeighbourBatch::FX);
+    double *__restrict nfy = nb.column(NeighbourBatch::FY);
+    double *__restrict nfz = nb.column(NeighbourBatch::FZ);
+    int *__restrict nj = nb.j.data();
+    // the neighbours within the cutoff, one column per quantity
+    int n = 0;
+    if (uniform) {
+      // h is the same for all pairs: its columns were filled once
+      const SmoothingKernel::Scale &ks = kscale_i[itype];
+      if (nb.filled_inv_h != ks.inv_h) {
+        std::fill(ninv_h, ninv_h + nb.capacity, ks.inv_h);
+        std::fill(namp, namp + nb.capacity, ks.amp);
+        std::fill(nh, nh + nb.capacity, h_i[itype]);
+        nb.filled_inv_h = ks.inv_h;
+      }
+      const double cut = cutsq_i[itype];
+      for (int jj = 0; jj < jnum; jj++) {
+        const int j = jlist[jj] & NEIGHMASK;
+        const double dx = x0[3 * j] - xi0, dy = x0[3 * j + 1] - xi1, dz = x0[3 * j + 2] - xi2;
+        const double r2 = dx * dx + dy * dy + dz * dz;
+        ndx[n] = dx;
+        ndy[n] = dy;
+        ndz[n] = dz;
+        nr2[n] = r2;
+        nj[n] = j;
+        n += r2 < cut;
+      }
+    } else {
+      nb.filled_inv_h = 0.0;
+      for (int jj = 0; jj < jnum; jj++) {
+        const int j = jlist[jj] & NEIGHMASK;
+        const int jtype = type[j];
+        const double dx = x0[3 * j] - xi0, dy = x0[3 * j + 1] - xi1, dz = x0[3 * j + 2] - xi2;
+        const double r2 = dx * dx + dy * dy + dz * dz;
+        ndx[n] = dx;
+        ndy[n] = dy;
+        ndz[n] = dz;
+        nr2[n] = r2;
+        ninv_h[n] = kscale_i[jtype].inv_h;
+        namp[n] = kscale_i[jtype].amp;
+        nh[n] = h_i[jtype];
+        nj[n] = j;
+        n += (coupled_i[jtype] != 0) & (r2 < cutsq_i[jtype]);
+      }
+    }
+
+    double f0 = 0.0, f1 = 0.0, f2 = 0.0, drho = 0.0, de = 0.0;
+    double l00 = 0.0, l01 = 0.0, l02 = 0.0, l10 = 0.0, l11 = 0.0, l12 = 0.0, l20 = 0.0, l21 = 0.0,
+           l22 = 0.0;
+    double sv0 = 0.0, sv1 = 0.0, sv2 = 0.0, ss0 = 0.0, ss1 = 0.0, ss2 = 0.0, ss3 = 0.0, ss4 = 0.0,
+           ss5 = 0.0, sden_v = 0.0, sden_s = 0.0;
+#if defined(_OPENMP)
+#pragma omp simd reduction(+ : f0, f1, f2, drho, de, l00, l01, l02, l10, l11, l12, l20, l21, \
+                               l22, sv0, sv1, sv2, ss0, ss1, ss2, ss3, ss4, ss5, sden_v, sden_s)
+#endif
+    for (int k = 0; k < n; k++) {
+      const PairAtom &aj = pa[nj[k]];
+      const double r = std::sqrt(nr2[k]);
+      const double inv_r = 1.0 / r;
+      const double e0 = ndx[k] * inv_r, e1 = ndy[k] * inv_r, e2 = ndz[k] * inv_r;
+      const KernelValue kv = kern.evaluate_as<K>(r, ninv_h[k], namp[k]);
+      const double g = -kv.dwdr;
+      const double sj0 = aj.sigma[0], sj1 = aj.sigma[1], sj2 = aj.sigma[2], sj3 = aj.sigma[3],
+                   sj4 = aj.sigma[4], sj5 = aj.sigma[5];
+      const double vj0 = aj.v[0], vj1 = aj.v[1], vj2 = aj.v[2];
+      const double zj = aj.z, rhoj = aj.rho, inv_rhoj = aj.inv_rho, mj = aj.m, volj = aj.volume;
+
+      // tractions on the plane normal to e (Voigt xx yy zz xy xz yz)
+      const double ti0 = ai.sigma[0] * e0 + ai.sigma[3] * e1 + ai.sigma[4] * e2;
+      const double ti1 = ai.sigma[3] * e0 + ai.sigma[1] * e1 + ai.sigma[5] * e2;
+      const double ti2 = ai.sigma[4] * e0 + ai.sigma[5] * e1 + ai.sigma[2] * e2;
+      const double tj0 = sj0 * e0 + sj3 * e1 + sj4 * e2;
+      const double tj1 = sj3 * e0 + sj1 * e1 + sj5 * e2;
+      const double tj2 = sj4 * e0 + sj5 * e1 + sj2 * e2;
+      const double dv0 = vj0 - ai.v[0], dv1 = vj1 - ai.v[1], dv2 = vj2 - ai.v[2];
+
+      const double chi = SENSOR ? (ai.chi > aj.chi ? ai.chi : aj.chi) : fixed_chi;
+      const double xr = SchemeSettings::riemann_weight<S>(chi);
+      const double pi = sch.viscosity<S>(nh[k], r, dv0 * e0 + dv1 * e1 + dv2 * e2,
+                                         ai.z * ai.inv_rho, zj * inv_rhoj, ai.rho, rhoj);
+      const double inv_zsum = 1.0 / (ai.z + zj);
+      const double a_i = ai.inv_rho * ai.inv_rho, a_j = inv_rhoj * inv_rhoj;
+      const double riemann = 2.0 * ai.inv_rho * inv_rhoj;
+      const SchemeSettings::FluxComponent c0 = SchemeSettings::flux_component<S>(
+          xr, a_i, a_j, pi, ai.z, zj, inv_zsum, riemann, ai.v[0], vj0, ti0, tj0, e0);
+      const SchemeSettings::FluxComponent c1 = SchemeSettings::flux_component<S>(
+          xr, a_i, a_j, pi, ai.z, zj, inv_zsum, riemann, ai.v[1], vj1, ti1, tj1, e1);
+      const SchemeSettings::FluxComponent c2 = SchemeSettings::flux_component<S>(
+          xr, a_i, a_j, pi, ai.z, zj, inv_zsum, riemann, ai.v[2], vj2, ti2, tj2, e2);
+      const double w0 = c0.w, w1 = c1.w, w2 = c2.w, T0 = c0.T, T1 = c1.T, T2 = c2.T;
+
+      // the pair equations, i's side (v_i - w, T)
+      const double u0 = ai.v[0] - w0, u1 = ai.v[1] - w1, u2 = ai.v[2] - w2;
+      const double mg = mj * g;
+      const double fm = ai.m * mg;
+      nfx[k] = fm * T0;
+      nfy[k] = fm * T1;
+      nfz[k] = fm * T2;
+      f0 += fm * T0;
+      f1 += fm * T1;
+      f2 += fm * T2;
+      drho += 2.0 * mg * (e0 * u0 + e1 * u1 + e2 * u2);
+      de -= mg * (u0 * T0 + u1 * T1 + u2 * T2);
+      const double lg = 2.0 * volj * g;
+      const double a0 = lg * u0, a1 = lg * u1, a2 = lg * u2;
+      l00 -= a0 * e0;
+      l01 -= a0 * e1;
+      l02 -= a0 * e2;
+      l10 -= a1 * e0;
+      l11 -= a1 * e1;
+      l12 -= a1 * e2;
+      l20 -= a2 * e0;
+      l21 -= a2 * e1;
+      l22 -= a2 * e2;
+
+      if (SENSOR) {
+        // HybridSensor::accumulate for i: weight V_j W, differences j - i
+        const double ws = volj * kv.w;
+        const double ds0 = sj0 - ai.sigma[0], ds1 = sj1 - ai.sigma[1], ds2 = sj2 - ai.sigma[2],
+                     ds3 = sj3 - ai.sigma[3], ds4 = sj4 - ai.sigma[4], ds5 = sj5 - ai.sigma[5];
+        sv0 += ws * dv0;
+        sv1 += ws * dv1;
+        sv2 += ws * dv2;
+        ss0 += ws * ds0;
+        ss1 += ws * ds1;
+        ss2 += ws * ds2;
+        ss3 += ws * ds3;
+        ss4 += ws * ds4;
+        ss5 += ws * ds5;
+        sden_v += ws * (std::fabs(dv0) + std::fabs(dv1) + std::fabs(dv2));
+        sden_s += ws *
+            (std::fabs(ds0) + std::fabs(ds1) + std::fabs(ds2) + std::fabs(ds3) + std::fabs(ds4) +
+             std::fabs(ds5));
+      }
+    }
+
+    double *fi = out.f + 3 * i;
+    fi[0] += f0;
+    fi[1] += f1;
+    fi[2] += f2;
+    double *ri = out.rate + out.rate_stride * i;
+    ri[SPHSolidState::RATE_RHO] += drho;
+    ri[SPHSolidState::RATE_E] += de;
+    double *li = out.vgrad + 9 * i;
+    const double l[9] = {l00, l01, l02, l10, l11, l12, l20, l21, l22};
+    for (int k = 0; k < 9; k++) li[k] += l[k];
+    if (SENSOR) {
+      double *si = out.sums + NS * i;
+      const double sum[NS] = {sv0, sv1, sv2, ss0, ss1, ss2, ss3, ss4, ss5, sden_v, sden_s};
+      for (int k = 0; k < NS; k++) si[k] += sum[k];
+    }
+    // every pair is seen from both sides: each side tallies half of its virial
+    if (tally)
+      for (int k = 0; k < n; k++)
+        ev_tally_xyz_full(i, 0.0, 0.0, nfx[k], nfy[k], nfz[k], -ndx[k], -ndy[k], -ndz[k]);
+  }
+}
+
 template <bool RZ> void PairSPHSolid::pair_loop_geometry(int iifrom, int iito, const PairSink &out)
 {
+  // local copies: the compiler cannot know that the sums below do not alias members
   double **x = atom->x;
-  double **v = atom->v;
   const double *rmass = atom->rmass;
   const int *type = atom->type;
   const bool use_astress = astress_eps > 0.0;
   const int ntypes1 = atom->ntypes + 1;
-
   const int newton_pair = force->newton_pair;
   const int nlocal = atom->nlocal;
   const bool use_sensor = scheme.uses_sensor();
+  const bool tally = vflag_either;
+  const SchemeSettings sch = scheme;
+  const SmoothingKernel kern = kernel;
+  const PairAtom *pa = pair_atoms.data();
   const int *ilist = list->ilist;
   const int *numneigh = list->numneigh;
   int **firstneigh = list->firstneigh;
+  constexpr int NS = HybridSensor::NSUMS;
 
   PairStates ps;
   for (int ii = iifrom; ii < iito; ii++) {
     const int i = ilist[ii];
     const int itype = type[i];
     if (!material(itype)) continue;
+    const PairAtom ai = pa[i];
     const Vector3d xi(x[i][0], x[i][1], x[i][2]);
-    const Vector3d vi(v[i][0], v[i][1], v[i][2]);
-    const Matrix3d si = intact[i] * voigt_to_matrix(state.s[i]);
-    const double mi = pmass[i];
+    const Vector3d vi(ai.v[0], ai.v[1], ai.v[2]);
+    const int *coupled_i = coupled[itype];
+    const double *cutsq_i = cutsq[itype];
+    const double *h_i = hpair[itype];
+    const SmoothingKernel::Scale *kscale_i = &kscale[itype * ntypes1];
     ps.i.v = vi;
-    ps.i.z = impedance[i];
-    ps.rho_i = state.rho[i];
-    ps.inv_rho_i = inv_rho[i];
-    ps.c_i = soundspeed[i];
-    Eigen::Map<Matrix3r> li(out.vgrad + 9 * i);
-    double *fi = out.f + 3 * i;
-    double *ri = out.rate + out.rate_stride * i;
+    ps.i.z = ai.z;
+    ps.rho_i = ai.rho;
+    ps.inv_rho_i = ai.inv_rho;
+    ps.c_i = ai.z * ai.inv_rho;
+
+    // i's sums stay in registers until its neighbours are done
+    Vector3d f_i = Vector3d::Zero();
+    double drho_i = 0.0, de_i = 0.0;
+    Matrix3r l_i = Matrix3r::Zero();
+    double sums_i[NS] = {};
 
     const int *jlist = firstneigh[i];
     const int jnum = numneigh[i];
@@ -248,59 +527,58 @@ template <bool RZ> void PairSPHSolid::pair_loop_geometry(int iifrom, int iito, c
       const bool image = RZ && jj >= jnum;
       const int j = RZ ? partner(jlist, jnum, jj, i) : jlist[jj] & NEIGHMASK;
       const int jtype = type[j];
-      if (!coupled[itype][jtype]) continue;
-      Vector3d d = Vector3d(x[j][0], x[j][1], x[j][2]) - xi;
+      const int coupling = coupled_i[jtype];
+      if (!coupling) continue;
+      Vector3d d(x[j][0] - xi[0], x[j][1] - xi[1], x[j][2] - xi[2]);
       if (image) d[0] = -x[j][0] - xi[0];
       const double r2 = d.squaredNorm();
-      if (r2 >= cutsq[itype][jtype]) continue;
+      if (r2 >= cutsq_i[jtype]) continue;
 
       // pair geometry: grad_i W_ij = g e with e from i to j
       const double r = std::sqrt(r2);
       const Vector3d e = d * (1.0 / r);
-      const SmoothingKernel::Scale &ks = kscale[itype * ntypes1 + jtype];
-      const KernelValue kv = kernel.evaluate(r, ks);
+      const SmoothingKernel::Scale &ks = kscale_i[jtype];
+      const KernelValue kv = kern.evaluate(r, ks);
       const double g = -kv.dwdr;
 
-      Matrix3d sj = intact[j] * voigt_to_matrix(state.s[j]);
-      const double mj = pmass[j];
-      ps.j.v = Vector3d(v[j][0], v[j][1], v[j][2]);
-      if (image) {
-        sj = Axisymmetric::reflect(sj);
-        ps.j.v = Axisymmetric::reflect(ps.j.v);
-      }
-      ps.i.t = si * e - pressure[i] * e;
-      ps.j.t = sj * e - pressure[j] * e;
-      ps.j.z = impedance[j];
-      ps.rho_j = state.rho[j];
-      ps.inv_rho_j = inv_rho[j];
-      ps.c_j = soundspeed[j];
+      PairAtom aj_image;
+      if (image) aj_image = reflected(pa[j]);
+      const PairAtom &aj = image ? aj_image : pa[j];
+      ps.i.t = traction(ai.sigma, e);
+      ps.j.v = Vector3d(aj.v[0], aj.v[1], aj.v[2]);
+      ps.j.t = traction(aj.sigma, e);
+      ps.j.z = aj.z;
+      ps.rho_j = aj.rho;
+      ps.inv_rho_j = aj.inv_rho;
+      ps.c_j = aj.z * aj.inv_rho;
       ps.e = e;
       ps.r = r;
-      ps.h = hpair[itype][jtype];
+      ps.h = h_i[jtype];
 
-      PairFlux flux = scheme.flux(ps, scheme.pair_chi(state.chi[i], state.chi[j]));
+      PairFlux flux = sch.flux(ps, sch.pair_chi(ai.chi, aj.chi));
       if (use_astress) {
         // Gray-Monaghan-Swift: f^4 (R_i + R_j), f = W(r) / W(mean spacing)
-        const double fr = kv.w / kernel.evaluate(0.5 * (spacing[i] + spacing[j]), ks).w;
+        const double fr = kv.w / kern.evaluate(0.5 * (spacing[i] + spacing[j]), ks).w;
         const double f4 = fr * fr * fr * fr;
-        const Matrix3d aj = voigt_to_matrix(astress[j]);
-        flux.T +=
-            f4 * ((voigt_to_matrix(astress[i]) + (image ? Axisymmetric::reflect(aj) : aj)) * e);
+        double aj_stress[6];
+        if (image)
+          Axisymmetric::reflect_voigt(astress[j], aj_stress);
+        else
+          std::memcpy(aj_stress, astress[j], sizeof aj_stress);
+        flux.T += f4 * (traction(astress[i], e) + traction(aj_stress, e));
       }
 
-      const Vector3d *normal =
-          (coupled[itype][jtype] == COUPLED_SLIP) ? &slip_normal[itype * ntypes1 + jtype] : nullptr;
+      const Vector3d *normal = (coupling == COUPLED_SLIP) ? &slip_normal[itype * ntypes1 + jtype]
+                                                          : nullptr;
       const PairExchange ex = pair_exchange(flux, vi, ps.j.v, normal);
       // geometry rz: the pair's mean radii weigh force and work (sph_axisymmetric.h)
-      Vector3d fij = (mi * mj * g) * ex.T;
+      Vector3d fij = (ai.m * aj.m * g) * ex.T;
       if (RZ) fij = fij.cwiseProduct(Axisymmetric::pair_force_weights(xi[0], x[j][0], image));
       const Vector3d &dvi = ex.dv_i;
-      fi[0] += fij[0];
-      fi[1] += fij[1];
-      fi[2] += fij[2];
-      ri[SPHSolidState::RATE_RHO] += 2.0 * mj * g * e.dot(dvi);
-      ri[SPHSolidState::RATE_E] -= RZ ? fij.dot(dvi) / rmass[i] : mj * g * dvi.dot(ex.T);
-      li.noalias() -= (2.0 * volume[j] * g) * dvi * e.transpose();
+      f_i += fij;
+      drho_i += 2.0 * aj.m * g * e.dot(dvi);
+      de_i -= RZ ? fij.dot(dvi) / rmass[i] : aj.m * g * dvi.dot(ex.T);
+      l_i.noalias() -= (2.0 * aj.volume * g) * dvi * e.transpose();
 
       // the image of i acts on i alone
       const bool j_side = (!RZ || j != i) && (newton_pair || j < nlocal);
@@ -308,27 +586,36 @@ template <bool RZ> void PairSPHSolid::pair_loop_geometry(int iifrom, int iito, c
         const Vector3d &dvj = ex.dv_j;
         double *fj = out.f + 3 * j;
         double *rj = out.rate + out.rate_stride * j;
-        Matrix3d lj = (2.0 * volume[i] * g) * dvj * e.transpose();
+        Matrix3r lj = (2.0 * ai.volume * g) * dvj * e.transpose();
         // the image of j: its kinematics reflected back onto j; the force on j is -fij
-        if (image) lj = Axisymmetric::reflect(lj);
+        if (image) lj = Axisymmetric::reflect(Matrix3d(lj));
         fj[0] -= fij[0];
         fj[1] -= fij[1];
         fj[2] -= fij[2];
-        rj[SPHSolidState::RATE_RHO] -= 2.0 * mi * g * e.dot(dvj);
+        rj[SPHSolidState::RATE_RHO] -= 2.0 * ai.m * g * e.dot(dvj);
         rj[SPHSolidState::RATE_E] += RZ
             ? fij.dot(image ? Axisymmetric::reflect(dvj) : dvj) / rmass[j]
-            : mi * g * dvj.dot(ex.T);
+            : ai.m * g * dvj.dot(ex.T);
         Eigen::Map<Matrix3r>(out.vgrad + 9 * j).noalias() += lj;
       }
 
       if (use_sensor)
-        sensor_pair(i, j, kv.w, ps.j.v - vi, out.sums + HybridSensor::NSUMS * i,
-                    j_side ? out.sums + HybridSensor::NSUMS * j : nullptr, image);
+        sensor_pair(ai, aj, aj.volume * kv.w, ai.volume * kv.w, sums_i,
+                    j_side ? out.sums + NS * j : nullptr, image);
 
-      if (vflag_either && !image)
+      if (tally && !image)
         ev_tally_xyz(i, j, nlocal, newton_pair, 0.0, 0.0, fij[0], fij[1], fij[2], -d[0], -d[1],
                      -d[2]);
     }
+
+    double *fi = out.f + 3 * i;
+    double *ri = out.rate + out.rate_stride * i;
+    for (int k = 0; k < 3; k++) fi[k] += f_i[k];
+    ri[SPHSolidState::RATE_RHO] += drho_i;
+    ri[SPHSolidState::RATE_E] += de_i;
+    Eigen::Map<Matrix3r>(out.vgrad + 9 * i) += l_i;
+    if (use_sensor)
+      for (int k = 0; k < NS; k++) out.sums[NS * i + k] += sums_i[k];
   }
 }
 
@@ -341,6 +628,7 @@ void PairSPHSolid::local_state(int nall)
 {
   const int *type = atom->type;
   const double *rmass = atom->rmass;
+  double **v = atom->v;
   const int dim = domain->dimension;
   const bool use_astress = astress_eps > 0.0;
 
@@ -349,33 +637,39 @@ void PairSPHSolid::local_state(int nall)
     state.rate[i][SPHSolidState::RATE_E] = 0.0;
     for (int k = 0; k < 9; k++) vgrad[i][k] = 0.0;
 
+    PairAtom &a = pair_atoms[i];
     const Material *m = material(type[i]);
     if (!m) {
-      pressure[i] = impedance[i] = soundspeed[i] = spacing[i] = inv_rho[i] = volume[i] = 0.0;
-      pmass[i] = 0.0;
+      a = PairAtom{};
+      pressure[i] = soundspeed[i] = spacing[i] = 0.0;
       intact[i] = 1.0;
       continue;
     }
-    pmass[i] = rz ? Axisymmetric::planar_mass(rmass[i], atom->x[i][0]) : rmass[i];
+    for (int k = 0; k < 3; k++) a.v[k] = v[i][k];
+    a.m = rz ? Axisymmetric::planar_mass(rmass[i], atom->x[i][0]) : rmass[i];
     const double rho = state.rho[i];
     const MaterialPoint pt = m->point(rho, state.e[i], state.damage[i]);
     pressure[i] = Material::damaged_pressure(pt.p, pt.damage);
     intact[i] = Material::shear_fraction(pt.damage);
     soundspeed[i] = m->sound_speed(pt);
-    impedance[i] = rho * soundspeed[i];
-    inv_rho[i] = 1.0 / rho;
-    volume[i] = pmass[i] * inv_rho[i];
+    for (int c = 0; c < 6; c++)
+      a.sigma[c] = intact[i] * state.s[i][c] - (c < 3 ? pressure[i] : 0.0);
+    a.z = rho * soundspeed[i];
+    a.rho = rho;
+    a.inv_rho = 1.0 / rho;
+    a.volume = a.m * a.inv_rho;
+    a.chi = state.chi[i];
 
     if (use_astress) {
-      spacing[i] = std::pow(pmass[i] / m->rho0, 1.0 / dim);
+      spacing[i] = std::pow(a.m / m->rho0, 1.0 / dim);
       // R = -eps sigma'/rho^2 on the tensile principal stresses, zero on the others
       const Matrix3d sigma =
           intact[i] * voigt_to_matrix(state.s[i]) - pressure[i] * Matrix3d::Identity();
       Eigen::SelfAdjointEigenSolver<Matrix3d> eig;
       eig.computeDirect(sigma);
       Vector3d rp = Vector3d::Zero();
-      for (int a = 0; a < 3; a++)
-        if (eig.eigenvalues()[a] > 0.0) rp[a] = -astress_eps * eig.eigenvalues()[a] / (rho * rho);
+      for (int k = 0; k < 3; k++)
+        if (eig.eigenvalues()[k] > 0.0) rp[k] = -astress_eps * eig.eigenvalues()[k] / (rho * rho);
       const Matrix3d r = eig.eigenvectors() * rp.asDiagonal() * eig.eigenvectors().transpose();
       SPHSolidState::matrix_to_voigt(r, astress[i]);
     }
@@ -448,7 +742,8 @@ void PairSPHSolid::check_axisymmetric_positions()
 
 double PairSPHSolid::sensor_chi(int i) const
 {
-  return sensor.chi(HybridSensor::beta(sums[i], impedance[i], impedance[i] * soundspeed[i]));
+  const double z = pair_atoms[i].z;
+  return sensor.chi(HybridSensor::beta(sums[i], z, z * soundspeed[i]));
 }
 
 /* ----------------------------------------------------------------------
@@ -461,10 +756,10 @@ void PairSPHSolid::sensor_pass(int nlocal, int nall)
     for (int k = 0; k < HybridSensor::NSUMS; k++) sums[i][k] = 0.0;
 
   double **x = atom->x;
-  double **v = atom->v;
   const int *type = atom->type;
   const int newton_pair = force->newton_pair;
   const int ntypes1 = atom->ntypes + 1;
+  const PairAtom *pa = pair_atoms.data();
   for (int ii = 0; ii < list->inum; ii++) {
     const int i = list->ilist[ii];
     const int itype = type[i];
@@ -483,13 +778,13 @@ void PairSPHSolid::sensor_pass(int nlocal, int nall)
       const double r2 = dx * dx + dy * dy + dz * dz;
       if (r2 >= cutsq[itype][jtype]) continue;
       const double w = kernel.evaluate(std::sqrt(r2), kscale[itype * ntypes1 + jtype]).w;
-      const double vxj = image ? -v[j][0] : v[j][0];
-      const Vector3d dv(vxj - v[i][0], v[j][1] - v[i][1], v[j][2] - v[i][2]);
-      sensor_pair(i, j, w, dv, sums[i], (j != i && (newton_pair || j < nlocal)) ? sums[j] : nullptr,
+      const PairAtom aj = image ? reflected(pa[j]) : pa[j];
+      const bool j_side = !loop_full && j != i && (newton_pair || j < nlocal);
+      sensor_pair(pa[i], aj, aj.volume * w, pa[i].volume * w, sums[i], j_side ? sums[j] : nullptr,
                   image);
     }
   }
-  if (newton_pair) {
+  if (newton_pair && !loop_full) {
     comm_mode = COMM_SENSOR;
     comm->reverse_comm(this, HybridSensor::NSUMS);
   }
@@ -497,6 +792,7 @@ void PairSPHSolid::sensor_pass(int nlocal, int nall)
     if (material(type[i])) state.chi[i] = sensor_chi(i);
   comm_mode = COMM_CHI;
   comm->forward_comm(this, 1);
+  for (int i = 0; i < nall; i++) pair_atoms[i].chi = state.chi[i];
 }
 
 /* ----------------------------------------------------------------------
@@ -596,13 +892,10 @@ void PairSPHSolid::grow_scratch()
   if (atom->nmax <= nmax) return;
   nmax = atom->nmax;
   memory->grow(pressure, nmax, "pair:pressure");
-  memory->grow(impedance, nmax, "pair:impedance");
   memory->grow(soundspeed, nmax, "pair:soundspeed");
   memory->grow(spacing, nmax, "pair:spacing");
-  memory->grow(inv_rho, nmax, "pair:inv_rho");
-  memory->grow(volume, nmax, "pair:volume");
-  memory->grow(pmass, nmax, "pair:pmass");
   memory->grow(intact, nmax, "pair:intact");
+  pair_atoms.resize(nmax);
   memory->grow(vgrad, nmax, 9, "pair:vgrad");
   if (scheme.uses_sensor()) memory->grow(sums, nmax, HybridSensor::NSUMS, "pair:sums");
   if (astress_eps > 0.0) memory->grow(astress, nmax, 6, "pair:astress");
@@ -623,6 +916,7 @@ void PairSPHSolid::settings(int narg, char **arg)
   kernel_kind = KernelKind::GAUSSIAN;
   astress_eps = 0.0;
   rz = false;
+  loop_full_wanted = true;
   bool chi_given = false, av_given = false;
 
   auto need = [&](int iarg, int n) {
@@ -681,6 +975,13 @@ void PairSPHSolid::settings(int narg, char **arg)
                    "Pair style sph/solid: geometry rz needs 'dimension 2' (the (r, y) half-plane "
                    "x >= 0), this run has dimension {}",
                    domain->dimension);
+      iarg += 2;
+    } else if (key == "loop") {
+      need(iarg, 1);
+      const std::string l = arg[iarg + 1];
+      if (l != "full" && l != "half")
+        error->all(FLERR, "Pair style sph/solid: unknown loop '{}' (expected full or half)", l);
+      loop_full_wanted = l == "full";
       iarg += 2;
     } else {
       error->all(FLERR, "Pair style sph/solid: unknown keyword '{}'", key);
@@ -862,7 +1163,15 @@ void PairSPHSolid::init_style()
   nmax = 0;
   grow_scratch();
 
-  neighbor->add_request(this);
+  // geometry rz (mirror images), slip contacts and astress need the half loop
+  bool slip = false;
+  for (int i = 1; i <= atom->ntypes; i++)
+    for (int j = i; j <= atom->ntypes; j++) slip |= coupled[i][j] == COUPLED_SLIP;
+  loop_full = loop_full_wanted && !rz && !slip && astress_eps == 0.0;
+  // the full loop tallies its virial pair by pair (half from each side): sum(x f) over
+  // owned and ghost atoms would miss the ghosts' forces, which it does not compute
+  no_virial_fdotr_compute = loop_full ? 1 : 0;
+  neighbor->add_request(this, loop_full ? NeighConst::REQ_FULL : NeighConst::REQ_DEFAULT);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -964,7 +1273,8 @@ void PairSPHSolid::unpack_reverse_comm(int n, int *list, double *buf)
 
 double PairSPHSolid::memory_usage()
 {
-  double bytes = 8.0 * nmax * sizeof(double) + 9.0 * nmax * sizeof(double);
+  double bytes = 4.0 * nmax * sizeof(double) + 9.0 * nmax * sizeof(double);
+  bytes += (double) pair_atoms.capacity() * sizeof(PairAtom);
   if (sums) bytes += (double) HybridSensor::NSUMS * nmax * sizeof(double);
   if (astress) bytes += 6.0 * nmax * sizeof(double);
   return bytes;

@@ -45,6 +45,18 @@ class PairSPHSolid : public Pair {
   // smallest h / (c_L + |v|) over the local atoms of a group; BIG if there are none
   double local_cfl_timestep(int groupbit) const;
 
+  /* what the pair loop reads of one atom (owned or ghost), in two cache lines: the
+     loop touches each neighbour's state once, not a dozen arrays */
+  struct alignas(64) PairAtom {
+    double v[3];
+    double sigma[6];    // Cauchy stress (1 - D) s - p I, Voigt xx yy zz xy xz yz
+    double z;           // impedance rho c_L
+    double rho, inv_rho;
+    double m;         // mass in the planar sums: rmass, or rmass / r in rz
+    double volume;    // m / rho
+    double chi;       // blend coefficient from the previous sensor
+  };
+
  protected:
   SPHSolid::SchemeSettings scheme;
   SPHSolid::KernelKind kernel_kind;
@@ -67,10 +79,11 @@ class PairSPHSolid : public Pair {
   SPHSolidState::Arrays state;
   int comm_mode;    // what the next forward or reverse communication carries
 
+  std::vector<PairAtom> pair_atoms;
+
   // per-atom scratch, owned + ghost atoms, sized to atom->nmax
   int nmax;
-  double *pressure, *impedance, *soundspeed, *spacing, *inv_rho, *volume;
-  double *pmass;       // mass in the planar sums: rmass, or rmass / r in rz
+  double *pressure, *soundspeed, *spacing;
   double *intact;      // 1 - damage: the fraction of the deviatoric stress that remains
   double **vgrad;      // velocity gradient L_ab = dv_a/dx_b, row major
   double **sums;       // discontinuity sensor sums
@@ -87,8 +100,34 @@ class PairSPHSolid : public Pair {
   bool threaded;                        // the /omp variant: split the pair loop over threads
   std::vector<double> thread_buffer;    // private sums of threads 1 .. n-1
 
-  void pair_loop(int iifrom, int iito, const PairSink &out);
+  /* `loop full` (the default where it applies): every atom sums over all its
+     neighbours and writes only its own sums, a loop that vectorises and needs
+     no reverse communication; `loop half`: each pair once, both atoms updated
+     (exact pairwise conservation; always used by geometry rz, slip contacts
+     and astress) */
+  bool loop_full_wanted;
+  bool loop_full;    // this run
+  // the neighbours of one atom within the cutoff, gathered for the vectorised loop
+  struct NeighbourBatch {
+    enum { DX, DY, DZ, R2, INV_H, AMP, H, FX, FY, FZ, NCOLUMNS };
+    std::vector<double> data;    // NCOLUMNS columns of length `capacity`
+    std::vector<int> j;          // the neighbours' atom indices
+    int capacity = 0;
+    double filled_inv_h = 0.0;    // the uniform h columns hold these values (uniform_pairs)
+    void reserve(int n);
+    double *column(int c) { return data.data() + (size_t) c * capacity; }
+  };
+  std::vector<NeighbourBatch> batches;    // one per thread
+  // every pair of types a continuum with the same h: the full loop looks up no types
+  bool uniform_pairs;
+  void find_uniform_pairs();
+
+  void pair_loop(int iifrom, int iito, const PairSink &out, NeighbourBatch &nb);
   template <bool RZ> void pair_loop_geometry(int iifrom, int iito, const PairSink &out);
+  template <SPHSolid::Scheme S, SPHSolid::KernelKind K>
+  void pair_loop_full(int iifrom, int iito, const PairSink &out, NeighbourBatch &nb);
+  template <SPHSolid::Scheme S>
+  void pair_loop_full_kernel(int iifrom, int iito, const PairSink &out, NeighbourBatch &nb);
   static int thread_index();
   void grow_thread_buffers(int nthreads, int nall);
   PairSink thread_sink(int t, int nall);
@@ -98,8 +137,6 @@ class PairSPHSolid : public Pair {
   void grow_scratch();
   void local_state(int nall);
   void finish_rates(int nlocal);
-  void sensor_pair(int i, int j, double w, const SPHSolid::Vector3d &dv, double *sums_i,
-                   double *sums_j, bool image = false);
   void check_axisymmetric_positions();
   double sensor_chi(int i) const;
   void sensor_pass(int nlocal, int nall);

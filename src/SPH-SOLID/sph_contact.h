@@ -59,13 +59,29 @@ struct ContactState {
 /* Acoustic (linearised) Riemann solution between a "left" particle i and a
    "right" particle j on the line from i to j.  Across the wave running into i
    t* - t_i = Z_i (u* - v_i); across the wave running into j
-   t* - t_j = -Z_j (u* - v_j).  Two equal states give back that state. */
+   t* - t_j = -Z_j (u* - v_j).  Two equal states give back that state.
+   One component at a time (inv_zsum = 1 / (Z_i + Z_j)), so that a loop over
+   neighbours vectorises, and as vectors. */
+SPHSOLID_ALWAYS_INLINE double contact_velocity(double z_i, double z_j, double inv_zsum, double v_i,
+                                               double v_j, double t_i, double t_j)
+{
+  return (z_i * v_i + z_j * v_j + (t_j - t_i)) * inv_zsum;
+}
+
+SPHSOLID_ALWAYS_INLINE double contact_traction(double z_i, double z_j, double inv_zsum, double v_i,
+                                               double v_j, double t_i, double t_j)
+{
+  return (z_j * t_i + z_i * t_j + (z_i * z_j) * (v_j - v_i)) * inv_zsum;
+}
+
 inline ContactState riemann_contact_state(const ContactSide &i, const ContactSide &j)
 {
-  const double zsum = i.z + j.z;
+  const double inv_zsum = 1.0 / (i.z + j.z);
   ContactState s;
-  s.u = (i.z * i.v + j.z * j.v + (j.t - i.t)) / zsum;
-  s.t = (j.z * i.t + i.z * j.t + (i.z * j.z) * (j.v - i.v)) / zsum;
+  for (int k = 0; k < 3; ++k) {
+    s.u[k] = contact_velocity(i.z, j.z, inv_zsum, i.v[k], j.v[k], i.t[k], j.t[k]);
+    s.t[k] = contact_traction(i.z, j.z, inv_zsum, i.v[k], j.v[k], i.t[k], j.t[k]);
+  }
   return s;
 }
 
@@ -155,25 +171,87 @@ struct SchemeSettings {
      differs between schemes; the caller applies the common pair equations */
   SPHSOLID_ALWAYS_INLINE PairFlux flux(const PairStates &s, double chi) const
   {
-    PairFlux f{Vector3d::Zero(), Vector3d::Zero()};
-    if (chi < 1.0) {
-      Vector3d t = (s.inv_rho_i * s.inv_rho_i) * s.i.t + (s.inv_rho_j * s.inv_rho_j) * s.j.t;
-      if (scheme == Scheme::VISCOUS) {
-        // v_ij . x_ij with v_ij = v_i - v_j and x_ij = x_i - x_j = -r e
-        const double vx = -(s.i.v - s.j.v).dot(s.e) * s.r;
-        t -= monaghan_viscosity(av_a, av_b, s.h, vx, s.r * s.r, 0.5 * (s.c_i + s.c_j),
-                                0.5 * (s.rho_i + s.rho_j)) *
-            s.e;
-      }
-      f.w = (1.0 - chi) * 0.5 * (s.i.v + s.j.v);
-      f.T = (1.0 - chi) * t;
+    switch (scheme) {
+      case Scheme::NONE:
+        return flux_of<Scheme::NONE>(s, chi);
+      case Scheme::VISCOUS:
+        return flux_of<Scheme::VISCOUS>(s, chi);
+      case Scheme::RIEMANN:
+        return flux_of<Scheme::RIEMANN>(s, chi);
+      case Scheme::HYBRIDIZED:
+        return flux_of<Scheme::HYBRIDIZED>(s, chi);
+      case Scheme::HYBRID:
+      default:
+        return flux_of<Scheme::HYBRID>(s, chi);
     }
-    if (chi > 0.0) {
-      const ContactState star = riemann_contact_state(s.i, s.j);
-      f.w += chi * star.u;
-      f.T += (chi * 2.0 * s.inv_rho_i * s.inv_rho_j) * star.t;
+  }
+
+  template <Scheme S> SPHSOLID_ALWAYS_INLINE PairFlux flux_of(const PairStates &s, double chi) const
+  {
+    const double x = riemann_weight<S>(chi);
+    const double pi =
+        viscosity<S>(s.h, s.r, (s.j.v - s.i.v).dot(s.e), s.c_i, s.c_j, s.rho_i, s.rho_j);
+    const double inv_zsum = 1.0 / (s.i.z + s.j.z);
+    const double a_i = s.inv_rho_i * s.inv_rho_i, a_j = s.inv_rho_j * s.inv_rho_j;
+    const double riemann = 2.0 * s.inv_rho_i * s.inv_rho_j;
+    PairFlux f;
+    for (int k = 0; k < 3; ++k) {
+      const FluxComponent c = flux_component<S>(x, a_i, a_j, pi, s.i.z, s.j.z, inv_zsum, riemann,
+                                                s.i.v[k], s.j.v[k], s.i.t[k], s.j.t[k], s.e[k]);
+      f.w[k] = c.w;
+      f.T[k] = c.T;
     }
     return f;
+  }
+
+  /* The same in pieces, for a loop over neighbours that vectorises: scalars in
+     and out by value (a loop under `omp simd` must not take the address of its
+     locals).  Scheme S is a template argument so that a scheme computes only
+     its own parts. */
+
+  // the weight of the Riemann solution in the pair, chi the pair's blend coefficient
+  template <Scheme S> static SPHSOLID_ALWAYS_INLINE double riemann_weight(double chi)
+  {
+    if (S == Scheme::NONE || S == Scheme::VISCOUS) return 0.0;
+    return S == Scheme::RIEMANN ? 1.0 : chi;
+  }
+
+  // Monaghan's Pi_ij for scheme viscous (0 otherwise); vji_dot_e = (v_j - v_i) . e_ij
+  template <Scheme S>
+  SPHSOLID_ALWAYS_INLINE double viscosity(double h, double r, double vji_dot_e, double c_i,
+                                          double c_j, double rho_i, double rho_j) const
+  {
+    if (S != Scheme::VISCOUS) return 0.0;
+    // v_ij . x_ij with v_ij = v_i - v_j and x_ij = x_i - x_j = -r e
+    return monaghan_viscosity(av_a, av_b, h, vji_dot_e * r, r * r, 0.5 * (c_i + c_j),
+                              0.5 * (rho_i + rho_j));
+  }
+
+  struct FluxComponent {
+    double w, T;
+  };
+
+  /* one component of (w, T) from the components of v, t and e: x the Riemann
+     weight, a = 1 / rho^2, pi the viscosity, z the impedances, inv_zsum =
+     1 / (z_i + z_j), riemann = 2 / (rho_i rho_j) */
+  template <Scheme S>
+  static SPHSOLID_ALWAYS_INLINE FluxComponent flux_component(double x, double a_i, double a_j,
+                                                             double pi, double z_i, double z_j,
+                                                             double inv_zsum, double riemann,
+                                                             double v_i, double v_j, double t_i,
+                                                             double t_j, double e)
+  {
+    double w = 0.0, T = 0.0;
+    if (S != Scheme::RIEMANN) {
+      const double plain = 1.0 - x;
+      w = plain * 0.5 * (v_i + v_j);
+      T = plain * (a_i * t_i + a_j * t_j - (S == Scheme::VISCOUS ? pi * e : 0.0));
+    }
+    if (S != Scheme::NONE && S != Scheme::VISCOUS) {
+      w += x * contact_velocity(z_i, z_j, inv_zsum, v_i, v_j, t_i, t_j);
+      T += x * riemann * contact_traction(z_i, z_j, inv_zsum, v_i, v_j, t_i, t_j);
+    }
+    return {w, T};
   }
 };
 
