@@ -69,6 +69,28 @@ TEST_P(NewtonOnOff, SameState)
   EXPECT_LT(max_abs_diff(on.e, off.e), 1e-10 * max_abs(on.e));
 }
 
+/* `loop full` (the default, vectorised, every pair evaluated by both atoms) against
+   `loop half` (the reference: each pair once, both atoms updated): the same pair
+   equations, so the runs differ only by the summation order and by the round-off
+   of the two evaluations of a pair */
+class LoopFullHalf : public ::testing::TestWithParam<NewtonCase> {};
+
+TEST_P(LoopFullHalf, SameState)
+{
+  Config full = GetParam().config, half = full;
+  half.pair_extra += " loop half";
+  const Snapshot a = run_newton(full, true, 50);
+  const Snapshot b = run_newton(half, true, 50);
+  const SnapshotDiff d = compare(b, a, full.dx);
+  std::printf("[ MEASURED ] loop full/half %-28s after 50 steps: %s\n", GetParam().name.c_str(),
+              d.str().c_str());
+  EXPECT_LT(d.max(), 1e-12) << d.str();
+  EXPECT_LT(max_abs_diff(a.epsp, b.epsp), 1e-12 * (max_abs(b.epsp) + 1e-30));
+  EXPECT_LT(max_abs_diff(a.e, b.e), 1e-12 * max_abs(b.e));
+  // the runs are not trivially the same: the column moved
+  EXPECT_GT(max_abs_diff(a.v, std::vector<double>(a.v.size(), a.v[0])), 1.0);
+}
+
 /* The periodic column: in serial the pairs across the periodic boundaries are
    the pairs with ghost atoms (a non-periodic serial run has none, newton does
    not matter there).  Gaussian with h = dx is the example's setting: lattice
@@ -76,20 +98,24 @@ TEST_P(NewtonOnOff, SameState)
    cutoff r = 3h, where the truncated Gaussian jumps by e^-9 W(0); whether a
    pair counts must not depend on round-off.  With h = 1.1 dx no lattice pair
    sits at the cutoff. */
-INSTANTIATE_TEST_SUITE_P(
-    Cases, NewtonOnOff,
-    ::testing::Values(
-        NewtonCase{"column3d_none", newton_config("none", 3, "al6061_t6_elastic")},
-        NewtonCase{"column3d_viscous", newton_config("viscous", 3, "al6061_t6")},
-        NewtonCase{"column3d_riemann", newton_config("riemann", 3, "al6061_t6")},
-        NewtonCase{"column3d_hybridized", newton_config("hybridized", 3, "al6061_t6")},
-        NewtonCase{"column3d_hybrid", newton_config("hybrid", 3, "al6061_t6")},
-        NewtonCase{"column2d_hybrid", newton_config("hybrid", 2, "al6061_t6")},
-        NewtonCase{"column3d_hybrid_gaussian_h1p1",
-                   newton_config("hybrid", 3, "al6061_t6", "gaussian", 1.1)},
-        NewtonCase{"column3d_hybrid_wendland", newton_config("hybrid", 3, "al6061_t6", "wendland", 1.3)},
-        NewtonCase{"column2d_riemann_cubic", newton_config("riemann", 2, "al6061_t6", "cubic", 1.3)}),
-    [](const ::testing::TestParamInfo<NewtonCase> &info) { return info.param.name; });
+const NewtonCase SCHEME_CASES[] = {
+    {"column3d_none", newton_config("none", 3, "al6061_t6_elastic")},
+    {"column3d_viscous", newton_config("viscous", 3, "al6061_t6")},
+    {"column3d_riemann", newton_config("riemann", 3, "al6061_t6")},
+    {"column3d_hybridized", newton_config("hybridized", 3, "al6061_t6")},
+    {"column3d_hybrid", newton_config("hybrid", 3, "al6061_t6")},
+    {"column2d_hybrid", newton_config("hybrid", 2, "al6061_t6")},
+    {"column3d_hybrid_gaussian_h1p1", newton_config("hybrid", 3, "al6061_t6", "gaussian", 1.1)},
+    {"column3d_hybrid_wendland", newton_config("hybrid", 3, "al6061_t6", "wendland", 1.3)},
+    {"column2d_riemann_cubic", newton_config("riemann", 2, "al6061_t6", "cubic", 1.3)}};
+
+std::string case_name(const ::testing::TestParamInfo<NewtonCase> &info)
+{
+  return info.param.name;
+}
+
+INSTANTIATE_TEST_SUITE_P(Cases, NewtonOnOff, ::testing::ValuesIn(SCHEME_CASES), case_name);
+INSTANTIATE_TEST_SUITE_P(Cases, LoopFullHalf, ::testing::ValuesIn(SCHEME_CASES), case_name);
 
 /* ---------------------------------------------------------------------- */
 
@@ -175,12 +201,11 @@ TEST_P(Restart, ContinuesTheRun)
 
   const SnapshotDiff d_restart = compare(two_runs, restarted, c.dx);
   const SnapshotDiff d_pre_no = compare(one_run, no_setup, c.dx);
-  std::printf("[ MEASURED ] restart %-10s run N + run N pre no vs run 2N: %s\n",
-              GetParam().c_str(), d_pre_no.str().c_str());
+  std::printf("[ MEASURED ] restart %-10s run N + run N pre no vs run 2N: %s\n", GetParam().c_str(),
+              d_pre_no.str().c_str());
   EXPECT_LT(d_pre_no.max(), 1e-12) << d_pre_no.str();
   const SnapshotDiff d_single = compare(two_runs, one_run, c.dx);
-  const double depsp_restart =
-      max_abs_diff(two_runs.epsp, restarted.epsp) / max_abs(two_runs.epsp);
+  const double depsp_restart = max_abs_diff(two_runs.epsp, restarted.epsp) / max_abs(two_runs.epsp);
   const double depsp_single = max_abs_diff(two_runs.epsp, one_run.epsp) / max_abs(two_runs.epsp);
   std::printf("[ MEASURED ] restart %-10s restart vs run N + run N: %s, epsp %.3e\n",
               GetParam().c_str(), d_restart.str().c_str(), depsp_restart);

@@ -99,6 +99,13 @@ TEST(BadInput, UnknownKernel)
                {"unknown kernel", "quintic"});
 }
 
+TEST(BadInput, UnknownLoop)
+{
+  expect_error(atoms_only(), "pair_style sph/solid 1.0e-3 loop quarter",
+               {"unknown loop", "quarter", "full or half"});
+  expect_error(atoms_only(), "pair_style sph/solid 1.0e-3 loop", {"loop", "needs 1 value(s)"});
+}
+
 TEST(BadInput, ZeroSmoothingLength)
 {
   expect_error(atoms_only(), "pair_style sph/solid 0.0", {"smoothing length", "> 0"});

@@ -135,16 +135,12 @@ TEST_P(TwoRanks, MatchSerial)
     long arrived = (long) migrated(before, after).size();
     MPI_Allreduce(&arrived, &arrived_total, 1, MPI_LONG, MPI_SUM, MPI_COMM_WORLD);
     parallel = snapshot(lmp);
-    if (m.config.cfl > 0.0) {
-      EXPECT_NEAR(lmp.timestep(), serial_dt, 1e-12 * serial_dt);
-    }
+    if (m.config.cfl > 0.0) { EXPECT_NEAR(lmp.timestep(), serial_dt, 1e-12 * serial_dt); }
     if (me == 0)
       std::printf("[ MEASURED ] mpi %-22s procgrid %d %d %d, atoms that changed rank: %ld\n",
                   m.name.c_str(), grid[0], grid[1], grid[2], arrived_total);
   }
-  if (m.migrate) {
-    EXPECT_GT(arrived_total, 0) << "no atom migrated between the ranks";
-  }
+  if (m.migrate) { EXPECT_GT(arrived_total, 0) << "no atom migrated between the ranks"; }
 
   const SnapshotDiff d = compare(serial, parallel, m.config.dx);
   const double depsp = max_abs_diff(serial.epsp, parallel.epsp) / (max_abs(serial.epsp) + 1e-300);
@@ -159,15 +155,49 @@ TEST_P(TwoRanks, MatchSerial)
 INSTANTIATE_TEST_SUITE_P(
     Cases, TwoRanks,
     ::testing::Values(column("column3d_hybrid_newton", 3, "hybrid", true, "al6061_t6", 0.0),
-                      column("column3d_riemann_nonewton", 3, "riemann", false,
-                             "al6061_t6_elastic", 0.0),
-                      column("column3d_hybrid_nonewton_wendland", 3, "hybrid", false,
-                             "al6061_t6", 0.0, "wendland", 1.3),
+                      column("column3d_riemann_nonewton", 3, "riemann", false, "al6061_t6_elastic",
+                             0.0),
+                      column("column3d_hybrid_nonewton_wendland", 3, "hybrid", false, "al6061_t6",
+                             0.0, "wendland", 1.3),
                       column("column3d_viscous_cfl", 3, "viscous", true, "al6061_t6", 0.3),
                       column("column2d_hybrid", 2, "hybrid", true, "al6061_t6", 0.0),
                       oblique("oblique_hybrid_cfl", "hybrid", 0.3),
                       oblique("oblique_hybridized", "hybridized", 0.0)),
-    [](const ::testing::TestParamInfo<MpiCase> &info) { return info.param.name; });
+    [](const ::testing::TestParamInfo<MpiCase> &info) {
+      return info.param.name;
+    });
+
+/* the vectorised `loop full` on 2 ranks against the reference `loop half` in
+   serial, on the elastic-plastic Riemann column */
+TEST(TwoRanksLoop, FullLoopMatchesSerialHalfLoop)
+{
+  int nprocs = 1, me = 0;
+  MPI_Comm_size(MPI_COMM_WORLD, &nprocs);
+  MPI_Comm_rank(MPI_COMM_WORLD, &me);
+  ASSERT_EQ(nprocs, 2) << "run this test with mpirun -np 2";
+  MpiCase m = column("loop", 3, "hybrid", true, "al6061_t6", 0.0);
+  Snapshot serial, parallel;
+  {
+    Config c = m.config;
+    c.processors.clear();
+    c.pair_extra += " loop half";
+    Lammps lmp(MPI_COMM_SELF);
+    lmp.commands(setup_commands(c));
+    lmp.command("run " + std::to_string(m.nsteps));
+    serial = snapshot(lmp);
+  }
+  {
+    Lammps lmp(MPI_COMM_WORLD);
+    lmp.commands(setup_commands(m.config));
+    lmp.command("run " + std::to_string(m.nsteps));
+    parallel = snapshot(lmp);
+  }
+  const SnapshotDiff d = compare(serial, parallel, m.config.dx);
+  if (me == 0)
+    std::printf("[ MEASURED ] mpi loop full on 2 ranks vs loop half serial after %d steps: %s\n",
+                m.nsteps, d.str().c_str());
+  EXPECT_LT(d.max(), 1e-12) << d.str();
+}
 
 /* ---------------------------------------------------------------------- */
 /* errors under MPI: every rank must end in the same LAMMPS error (an

@@ -217,28 +217,40 @@ TEST(ArtificialStress, OnlyInTension)
 }
 
 /* pair_style sph/solid/omp on 2 threads gives the serial result up to the
-   summation order of the threads' partial sums */
+   summation order of the threads' partial sums, and the vectorised `loop full`
+   on 2 threads the result of the reference `loop half` in serial */
+Snapshot threads_run(bool threads, const std::string &loop)
+{
+  Config c;
+  c.nblock = 20;
+  c.material = "al6061_t6";
+  c.speed = 100.0;
+  c.pair_extra = " loop " + loop;
+  Lammps lmp;
+  if (threads) lmp.command("package omp 2");
+  std::vector<std::string> cmds = setup_commands(c);
+  for (auto &line : cmds)
+    if (threads && line.rfind("pair_style sph/solid", 0) == 0)
+      line.replace(0, 20, "pair_style sph/solid/omp");
+  lmp.commands(cmds);
+  lmp.command("run 60");
+  return snapshot(lmp);
+}
+
 TEST(Threads, OmpStyleMatchesSerial)
 {
-  auto run = [](bool threads) {
-    Config c;
-    c.nblock = 20;
-    c.material = "al6061_t6";
-    c.speed = 100.0;
-    Lammps lmp;
-    if (threads) lmp.command("package omp 2");
-    std::vector<std::string> cmds = setup_commands(c);
-    for (auto &line : cmds)
-      if (threads && line.rfind("pair_style sph/solid", 0) == 0)
-        line.replace(0, 20, "pair_style sph/solid/omp");
-    lmp.commands(cmds);
-    lmp.command("run 60");
-    return snapshot(lmp);
-  };
-  const Snapshot serial = run(false);
-  const Snapshot threaded = run(true);
-  const SnapshotDiff d = compare(serial, threaded, 1.0e-3);
-  EXPECT_LT(d.max(), 1e-10) << d.str();
+  for (const char *loop : {"full", "half"}) {
+    const SnapshotDiff d = compare(threads_run(false, loop), threads_run(true, loop), 1.0e-3);
+    std::printf("[ MEASURED ] 2 threads vs serial, loop %s: %s\n", loop, d.str().c_str());
+    EXPECT_LT(d.max(), 1e-12) << "loop " << loop << ": " << d.str();
+  }
+}
+
+TEST(Threads, FullLoopMatchesSerialHalfLoop)
+{
+  const SnapshotDiff d = compare(threads_run(false, "half"), threads_run(true, "full"), 1.0e-3);
+  std::printf("[ MEASURED ] loop full on 2 threads vs loop half serial: %s\n", d.str().c_str());
+  EXPECT_LT(d.max(), 1e-12) << d.str();
 }
 
 /* `compute sph/solid/atom temperature` adds T = Troom + e / cv for Johnson-Cook
