@@ -189,6 +189,12 @@ void FixSPHSolid::initial_integrate(int)
   const int *mask = atom->mask;
   const int *type = atom->type;
 
+  // the atoms are independent: threads with the /omp pair style (package omp)
+  const int nthreads = pair->thread_count();
+  (void) nthreads;
+#if defined(_OPENMP)
+#pragma omp parallel for num_threads(nthreads) schedule(static) if (nthreads > 1)
+#endif
   for (int i = 0; i < atom->nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
     const auto *m = pair->material(type[i]);
@@ -225,6 +231,12 @@ void FixSPHSolid::final_integrate()
   const int *mask = atom->mask;
   const int *type = atom->type;
 
+  // the atoms are independent: threads with the /omp pair style (package omp)
+  const int nthreads = pair->thread_count();
+  (void) nthreads;
+#if defined(_OPENMP)
+#pragma omp parallel for num_threads(nthreads) schedule(static) if (nthreads > 1)
+#endif
   for (int i = 0; i < atom->nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
     const auto *m = pair->material(type[i]);

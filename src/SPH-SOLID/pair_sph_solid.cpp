@@ -121,11 +121,7 @@ void PairSPHSolid::compute(int eflag, int vflag)
   // threads (the /omp style): with `loop full` each writes only its own atoms; with
   // `loop half` each sums into a private buffer, thread 0 into the atom arrays.
   // Per-atom virial tallies are not thread safe, so that case runs on one thread
-#if defined(_OPENMP)
-  const int nthreads = (threaded && !vflag_either) ? std::max(1, comm->nthreads) : 1;
-#else
-  const int nthreads = 1;
-#endif
+  const int nthreads = vflag_either ? 1 : thread_count();
   if ((int) batches.size() < nthreads) batches.resize(nthreads);
   if (loop_full) find_uniform_pairs();
   if (nall > 0) {
@@ -631,7 +627,12 @@ void PairSPHSolid::local_state(int nall)
   double **v = atom->v;
   const int dim = domain->dimension;
   const bool use_astress = astress_eps > 0.0;
+  const int nthreads = thread_count();
+  (void) nthreads;
 
+#if defined(_OPENMP)
+#pragma omp parallel for num_threads(nthreads) schedule(static) if (nthreads > 1)
+#endif
   for (int i = 0; i < nall; i++) {
     state.rate[i][SPHSolidState::RATE_RHO] = 0.0;
     state.rate[i][SPHSolidState::RATE_E] = 0.0;
@@ -684,6 +685,11 @@ void PairSPHSolid::local_state(int nall)
 void PairSPHSolid::finish_rates(int nlocal)
 {
   const int *type = atom->type;
+  const int nthreads = thread_count();
+  (void) nthreads;
+#if defined(_OPENMP)
+#pragma omp parallel for num_threads(nthreads) schedule(static) if (nthreads > 1)
+#endif
   for (int i = 0; i < nlocal; i++) {
     const Material *m = material(type[i]);
     if (!m) continue;
@@ -801,6 +807,15 @@ void PairSPHSolid::sensor_pass(int nlocal, int nall)
 ------------------------------------------------------------------------- */
 
 static constexpr int THREAD_STRIDE = 3 + 2 + 9 + HybridSensor::NSUMS;    // f, rates, L, sums
+
+int PairSPHSolid::thread_count() const
+{
+#if defined(_OPENMP)
+  return threaded ? std::max(1, comm->nthreads) : 1;
+#else
+  return 1;
+#endif
+}
 
 int PairSPHSolid::thread_index()
 {

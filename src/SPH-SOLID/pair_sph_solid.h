@@ -44,6 +44,8 @@ class PairSPHSolid : public Pair {
   bool axisymmetric() const { return rz; }
   // smallest h / (c_L + |v|) over the local atoms of a group; BIG if there are none
   double local_cfl_timestep(int groupbit) const;
+  // threads for per-atom loops: those of `package omp` for the /omp style, else 1
+  int thread_count() const;
 
   /* what the pair loop reads of one atom (owned or ghost), in two cache lines: the
      loop touches each neighbour's state once, not a dozen arrays */
