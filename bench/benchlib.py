@@ -196,8 +196,13 @@ class RunStats:
 
     @property
     def list_entries_per_atom(self):
-        """Pair-list entries per owned atom (half lists: each pair once)."""
-        return self.neighs / self.nlocal if self.nlocal else math.nan
+        """Pair-list entries per owned atom, each pair once: Neighs of a half list, or half
+        the FullNghs of a full one (sph/solid loop full: LAMMPS then prints Neighs 0)."""
+        if not self.nlocal:
+            return math.nan
+        if not self.neighs and math.isfinite(self.fullneighs):
+            return 0.5 * self.fullneighs / self.nlocal
+        return self.neighs / self.nlocal
 
 
 def parse_runs(output):
