@@ -12,6 +12,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -401,4 +402,104 @@ TEST(BadInput, TooLargeTimestepStopsWithAtomAndStep)
   auto cmd = atoms_only(c);
   for (auto &s : model_commands(c)) cmd.push_back(s);
   expect_error(cmd, "run 300", {"Fix sph/solid", "atom", "step"});
+}
+
+/* ---------------------------------------------------------------------- */
+/* check yes also stops two finite states that only a numerical instability
+   reaches (fix sph/solid, "Checking the state"): a local CFL number
+   dt (c_L + |v|) / h above 1 and a density above 10 rho0.  The ERROR names
+   the atom, the quantity with its value and the step. */
+
+namespace {
+
+// the message of the LAMMPS error that `bad` throws after `setup` ("" if none)
+std::string error_of(const std::vector<std::string> &setup, const std::string &bad)
+{
+  Lammps lmp;
+  lmp.commands(setup);
+  try {
+    lmp.command(bad);
+  } catch (LAMMPS_NS::LAMMPSException &e) {
+    return e.what();
+  }
+  return "";
+}
+
+// the number after `key` in `what` (NaN if `key` is missing)
+double number_after(const std::string &what, const std::string &key)
+{
+  const auto at = what.find(key);
+  if (at == std::string::npos) return std::nan("");
+  return std::stod(what.substr(at + key.size()));
+}
+
+const std::string CFL_QUANTITY = "local CFL number dt (c_L + |v|) / h = ";
+
+}    // namespace
+
+TEST(StabilityCheck, TimestepAboveLocalCflStopsAtFirstStepWhileFinite)
+{
+  // dt = 1.2 dx / cL with h = dx: every particle's local CFL number is about
+  // 1.2 at the end of step 1, with a finite state; atom 1 is the first
+  Config c = base();
+  c.nblock = 10;
+  c.dtfac = 1.2;
+  const std::string what = error_of(setup_commands(c), "run 300");
+  ASSERT_FALSE(what.empty()) << "a timestep of 1.2 h / cL did not stop the run";
+  EXPECT_NE(what.find("Fix sph/solid: atom 1 has a " + CFL_QUANTITY), std::string::npos) << what;
+  EXPECT_NE(what.find("above 1 at step 1:"), std::string::npos) << what;
+  EXPECT_NE(what.find("numerically unstable"), std::string::npos) << what;
+  // c_L of al6061_t6_elastic is 6145 m/s, the particles move at 20 m/s
+  EXPECT_NEAR(number_after(what, CFL_QUANTITY), 1.2 * (6145.5 + 20.0) / CL, 0.005) << what;
+}
+
+TEST(StabilityCheck, CheckNoDisablesTheFiniteStateTests)
+{
+  Config c = base();
+  c.nblock = 10;
+  c.dtfac = 1.2;
+  c.fix_extra = "check no";
+  Lammps lmp;
+  lmp.commands(setup_commands(c));
+  EXPECT_NO_THROW(lmp.command("run 2"));
+  EXPECT_EQ(lmp.step(), 2);
+}
+
+TEST(StabilityCheck, ElevenfoldDensityStopsWithItsAtom)
+{
+  // one atom set to 11 rho0 in a stable run: caught at the end of step 1
+  Config c = base();
+  c.nblock = 10;
+  auto cmd = setup_commands(c);
+  cmd.push_back("set atom 7 d_sph_rho " + std::to_string(11.0 * RHO0));
+  const std::string what = error_of(cmd, "run 10");
+  ASSERT_FALSE(what.empty()) << "a density of 11 rho0 did not stop the run";
+  EXPECT_NE(what.find("Fix sph/solid: atom 7 has a density rho/rho0 = "), std::string::npos)
+      << what;
+  EXPECT_NE(what.find("above 10 at step 1:"), std::string::npos) << what;
+  const double ratio = number_after(what, "rho/rho0 = ");
+  EXPECT_GT(ratio, 10.0) << what;
+  EXPECT_LT(ratio, 11.5) << what;
+}
+
+TEST(StabilityCheck, StableRunAtCfl09DoesNotTrip)
+{
+  // the elastic-plastic column at +-100 m/s with scheme hybridized, stable up to
+  // cfl 0.95 in the stability map (bench/bench_stability.py): 1000 steps at 0.9,
+  // i.e. with a local CFL number of 0.9 to within the growth of c_L + |v| in a step
+  Config c;
+  c.dimension = 2;
+  c.nblock = 40;
+  c.material = "al6061_t6";
+  c.speed = 100.0;
+  c.scheme = "hybridized";
+  c.cfl = 0.9;
+  Lammps lmp;
+  lmp.commands(setup_commands(c));
+  History h;
+  ASSERT_NO_THROW(h = run_with_history(lmp, 1000, 100));
+  EXPECT_EQ(lmp.step(), 1000);
+  EXPECT_LT(h.max_energy_drift(), 0.01) << "not a stable run: the test says nothing";
+  // the run went at 0.9 of the bound: dt over the estimate min h / (c_L + |v|)
+  EXPECT_NEAR(lmp.timestep() / lmp.global("total", 7), 0.9, 1e-6);
 }

@@ -42,12 +42,24 @@ using namespace SPHSolidState;
 
 static constexpr double BIG = 1.0e300;
 
-// the quantities check_state() names, in the order of its tests
-static const char *const quantity_names[] = {
-    "non-finite position",        "non-finite velocity",          "non-finite density",
-    "non-finite internal energy", "non-finite deviatoric stress", "non-finite plastic strain",
-    "non-positive density"};
-static constexpr int NQUANTITY = 7;
+// the quantities check_state() names, in the order of its tests; the last two
+// are finite states that a stable run cannot reach (see check_state())
+static const char *const quantity_names[] = {"non-finite position",
+                                             "non-finite velocity",
+                                             "non-finite density",
+                                             "non-finite internal energy",
+                                             "non-finite deviatoric stress",
+                                             "non-finite plastic strain",
+                                             "non-positive density",
+                                             "density rho/rho0",
+                                             "local CFL number dt (c_L + |v|) / h"};
+static constexpr int NQUANTITY = 9;
+static constexpr int Q_NONPOSITIVE = 6, Q_COMPRESSION = 7, Q_CFL = 8;
+// the bounds of the last two tests: no condensed material is compressed tenfold
+// (the limit of a single shock is s / (s - 1), about 4 for metals), and an
+// explicit step longer than h / (c_L + |v|) outruns the particle's own signal
+static constexpr double MAX_DENSITY_RATIO = 10.0;
+static constexpr double MAX_LOCAL_CFL = 1.0;
 static constexpr bigint NO_BAD_ATOM = std::numeric_limits<bigint>::max();
 
 /* ---------------------------------------------------------------------- */
@@ -65,7 +77,10 @@ FixSPHSolid::FixSPHSolid(LAMMPS *lmp, int narg, char **arg) :
       cfl = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
       if (cfl <= 0.0) error->all(FLERR, "Fix sph/solid: cfl must be > 0, got {}", arg[iarg + 1]);
       if (cfl > 1.0 && comm->me == 0)
-        error->warning(FLERR, "Fix sph/solid: cfl {} > 1 is likely unstable", cfl);
+        error->warning(FLERR,
+                       "Fix sph/solid: cfl {} > 1 is unstable; with check yes the run stops at "
+                       "the first step whose local CFL number exceeds 1",
+                       cfl);
     } else if (key == "check") {
       check = utils::logical(FLERR, arg[iarg + 1], false, lmp);
     } else if (key == "release") {
@@ -320,36 +335,75 @@ void FixSPHSolid::constitutive_update(int i, const SPHSolid::Material *m, bool e
 }
 
 /* ----------------------------------------------------------------------
+   which test of check_state() atom i fails (its quantity), -1 if none; the
+   value tested by the finite-state tests goes to `value`
+------------------------------------------------------------------------- */
+
+int FixSPHSolid::bad_quantity(int i, double &value) const
+{
+  const double *values[Q_NONPOSITIVE] = {atom->x[i],  atom->v[i], &state.rho[i],
+                                         &state.e[i], state.s[i], &state.epsp[i]};
+  const int sizes[Q_NONPOSITIVE] = {3, 3, 1, 1, 6, 1};
+  for (int k = 0; k < Q_NONPOSITIVE; k++)
+    for (int c = 0; c < sizes[k]; c++)
+      if (!std::isfinite(values[k][c])) return k;
+  if (state.rho[i] <= 0.0) return Q_NONPOSITIVE;
+
+  const auto *m = pair->material(atom->type[i]);
+  value = state.rho[i] / m->rho0;
+  if (value > MAX_DENSITY_RATIO) return Q_COMPRESSION;
+  const double *v = atom->v[i];
+  const double speed = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+  const double c = m->sound_speed(m->point(state.rho[i], state.e[i], state.damage[i]));
+  value = update->dt * (c + speed) / pair->smoothing_length(atom->type[i]);
+  if (value > MAX_LOCAL_CFL) return Q_CFL;
+  return -1;
+}
+
+/* ----------------------------------------------------------------------
    stop at the first atom (smallest ID) with a non-finite or unphysical
-   state; every rank reaches the same decision
+   state; every rank reaches the same decision with one reduction.  Besides
+   non-finite values and a non-positive density it stops two finite states
+   that only a numerical instability reaches: a density above
+   MAX_DENSITY_RATIO rho0, and a local CFL number dt (c_L + |v|) / h above 1
+   at the end of the step (the step was longer than the time a signal needs
+   to cross the particle's smoothing length; with `cfl C <= 1` this happens
+   only if c_L + |v| grew by more than 1/C within one step)
 ------------------------------------------------------------------------- */
 
 void FixSPHSolid::check_state()
 {
-  double **x = atom->x;
-  double **v = atom->v;
   const int *mask = atom->mask;
   const int *type = atom->type;
   const tagint *tag = atom->tag;
 
   bigint bad = NO_BAD_ATOM;
+  double value = 0.0;
   for (int i = 0; i < atom->nlocal; i++) {
     if (!(mask[i] & groupbit) || !pair->material(type[i])) continue;
-    const double *values[NQUANTITY - 1] = {x[i],        v[i],       &state.rho[i],
-                                           &state.e[i], state.s[i], &state.epsp[i]};
-    const int sizes[NQUANTITY - 1] = {3, 3, 1, 1, 6, 1};
-    int q = -1;
-    for (int k = 0; k < NQUANTITY - 1 && q < 0; k++)
-      for (int c = 0; c < sizes[k]; c++)
-        if (!std::isfinite(values[k][c])) q = k;
-    if (q < 0 && state.rho[i] <= 0.0) q = NQUANTITY - 1;
+    const int q = bad_quantity(i, value);
     if (q >= 0) bad = std::min(bad, (bigint) tag[i] * NQUANTITY + q);
   }
   bigint first;
   MPI_Allreduce(&bad, &first, 1, MPI_LMP_BIGINT, MPI_MIN, world);
-  if (first != NO_BAD_ATOM)
-    error->all(FLERR, "Fix sph/solid: atom {} has a {} at step {}", first / NQUANTITY,
-               quantity_names[first % NQUANTITY], update->ntimestep);
+  if (first == NO_BAD_ATOM) return;
+
+  const tagint id = (tagint) (first / NQUANTITY);
+  const int q = (int) (first % NQUANTITY);
+  if (q <= Q_NONPOSITIVE)
+    error->all(FLERR, "Fix sph/solid: atom {} has a {} at step {}", id, quantity_names[q],
+               update->ntimestep);
+
+  // a finite state out of bounds: its owner tells the value (only on the way out)
+  double mine = -BIG, found;
+  for (int i = 0; i < atom->nlocal; i++)
+    if (tag[i] == id) bad_quantity(i, mine);
+  MPI_Allreduce(&mine, &found, 1, MPI_DOUBLE, MPI_MAX, world);
+  error->all(FLERR,
+             "Fix sph/solid: atom {} has a {} = {:.4g} above {:g} at step {}: the run has gone "
+             "numerically unstable (reduce the timestep or the cfl value)",
+             id, quantity_names[q], found, q == Q_CFL ? MAX_LOCAL_CFL : MAX_DENSITY_RATIO,
+             update->ntimestep);
 }
 
 /* ----------------------------------------------------------------------

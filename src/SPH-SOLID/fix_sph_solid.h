@@ -43,6 +43,7 @@ class FixSPHSolid : public Fix {
   double cfl_timestep();
   void set_cfl_timestep();
   void check_state();
+  int bad_quantity(int i, double &value) const;
   void release_failed();
 };
 
