@@ -400,7 +400,7 @@ void FixSPHSolid::check_state()
     if (tag[i] == id) bad_quantity(i, mine);
   MPI_Allreduce(&mine, &found, 1, MPI_DOUBLE, MPI_MAX, world);
   error->all(FLERR,
-             "Fix sph/solid: atom {} has a {} = {:.4g} above {:g} at step {}: the run has gone "
+             "Fix sph/solid: atom {} has a {} = {:.6g} above {:g} at step {}: the run has gone "
              "numerically unstable (reduce the timestep or the cfl value)",
              id, quantity_names[q], found, q == Q_CFL ? MAX_LOCAL_CFL : MAX_DENSITY_RATIO,
              update->ntimestep);
