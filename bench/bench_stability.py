@@ -16,8 +16,10 @@ solutions of both problems never exceed the impact speed, and a growing mode sho
 both.  The search doubles or halves C from 0.4 until it brackets the limit, then bisects
 `--bisect` times (4).  For every unstable run the table says how it ended: stopped by
 `check` with its ERROR (atom, step, quantity), another LAMMPS error, or a run that stayed
-finite but broke the energy or speed bound; and whether a non-finite number reached the
-thermo output before that.  Writes its section of doc/accuracy.md (--quick:
+finite but broke the energy or speed bound; whether a non-finite number reached the
+thermo output before that; the first thermo step at which it broke the energy or speed
+bound, and whether `check yes` stopped it and at which step (non-finite or non-positive
+values, a local CFL number above 1 or a density above 10 rho0: doc/fix_sph_solid.rst).  Writes its section of doc/accuracy.md (--quick:
 bench/results/stability-quick.md).  Exit status 1 if a run failed to start or if a
 non-finite number reached the output.
 """
@@ -38,6 +40,15 @@ SCHEMES = ("none", "viscous", "riemann", "hybridized", "hybrid")
 PROBLEMS = ("plastic100", "impact10k")
 KERNEL_HFAC = {"gaussian": 1.0, "wendland": 1.3, "cubic": 1.3}
 CHECK_RE = re.compile(r"ERROR: Fix sph/solid: atom (\d+) has an? (.+?) at step (\d+)")
+# the finite-state quantities of `check yes`, shortened (the table cells cannot hold |v|)
+SHORT_QUANTITY = ((re.compile(r"local CFL number .*= (\S+) above (\S+)"), r"local CFL \1 > \2"),
+                  (re.compile(r"density rho/rho0 = (\S+) above (\S+)"), r"rho/rho0 \1 > \2"))
+
+
+def short_quantity(q):
+    for pattern, repl in SHORT_QUANTITY:
+        q = pattern.sub(repl, q)
+    return q
 
 
 @dataclass
@@ -52,6 +63,9 @@ class Trial:
     speed_ratio: float = math.nan    # max over the output of max |v|, over its initial value
     nonfinite_output: bool = False    # a nan/inf reached the thermo output
     check_error: str = ""    # the ERROR line of `check yes`, if it stopped the run
+    check_step: int = 0    # the step named by that ERROR
+    check_quantity: str = ""    # its quantity, shortened for the tables
+    bound_step: int = 0    # first thermo step that broke the energy or speed bound (0: none)
     cost_s: float = math.nan
 
 
@@ -103,10 +117,17 @@ def judge(args, t, done):
         finite = [row for row in rows if all(math.isfinite(x) for x in row)]
         t.energy_drift = max(abs(row[e_col] - e0) / abs(e0) for row in finite)
         t.speed_ratio = max(row[v_col] for row in finite) / v0
+        broken = [int(row[0]) for row in rows
+                  if not all(math.isfinite(x) for x in row)
+                  or abs(row[e_col] - e0) / abs(e0) > args.energy_tol
+                  or row[v_col] / v0 > args.speed_tol]
+        t.bound_step = broken[0] if broken else 0
     m = CHECK_RE.search(done.output)
     if m:
         t.check_error = m.group(0)
-        t.ended = f"check: atom {m.group(1)}, {m.group(2)}, step {m.group(3)}"
+        t.check_step = int(m.group(3))
+        t.check_quantity = short_quantity(m.group(2))
+        t.ended = f"check: atom {m.group(1)}, {t.check_quantity}, step {m.group(3)}"
     elif done.returncode != 0:
         t.ended = f"LAMMPS error: {bl.last_error(done.output)}"
     elif t.nonfinite_output:
@@ -183,7 +204,15 @@ def map_rows(searches):
 
 
 TRIAL_HEADER = ["problem", "scheme/kernel", "CFL", "stable", "steps", "max dE/E0 %",
-                "max v/v0", "nan in output", "ended by", "cost s"]
+                "max v/v0", "nan in output", "bound broken at step", "stopped by check at step",
+                "ended by", "cost s"]
+
+
+def check_cell(t):
+    """Whether `check yes` stopped the run, at which step and on what."""
+    if t.stable:
+        return "-"
+    return f"{t.check_step} ({t.check_quantity})" if t.check_error else "no"
 
 
 def trial_rows(searches):
@@ -194,7 +223,9 @@ def trial_rows(searches):
                          "yes" if t.stable else "NO", t.steps,
                          f"{100 * t.energy_drift:.3g}" if math.isfinite(t.energy_drift) else "nan",
                          f"{t.speed_ratio:.3g}" if math.isfinite(t.speed_ratio) else "nan",
-                         "YES" if t.nonfinite_output else "no", t.ended or "-",
+                         "YES" if t.nonfinite_output else "no",
+                         (t.bound_step or "-") if not t.stable else "-", check_cell(t),
+                         t.ended or "-",
                          fmt(t.cost_s, 2)])
     return rows
 
@@ -263,7 +294,7 @@ def main(argv=None):
                  started=started, elapsed=datetime.datetime.now() - started,
                  argv=sys.argv[1:] if argv is None else argv, commit=bl.git_state(),
                  run_args={k: getattr(args, k) for k in ("steps", "energy_tol", "speed_tol",
-                                                         "bisect", "start")})
+                                                         "bisect", "start", "every")})
     with open(pkl, "wb") as fh:
         pickle.dump(saved, fh)
     return report(args, **saved)
@@ -272,14 +303,23 @@ def main(argv=None):
 def report(args, searches, machine, digest, mtime, started, elapsed, argv, commit, run_args):
     for key, value in run_args.items():
         setattr(args, key, value)
+    for s in searches:    # trials pickled before the check columns existed
+        for t in s.trials:
+            for key, value in (("check_step", 0), ("check_quantity", ""), ("bound_step", 0)):
+                if not hasattr(t, key):
+                    setattr(t, key, value)
     rows = map_rows(searches)
     print("\n" + bl.text_table(MAP_HEADER, rows))
     n_bad, count, nan_out = endings(searches)
     summary = (f"Of the {n_bad} unstable runs, {count['check']} were stopped by `check yes` with "
                f"its ERROR (atom ID, quantity, step), {count['finite']} ran all their steps "
-               f"with finite values but broke the energy or speed bound (`check` tests "
-               f"finiteness only, so it cannot stop these), {count['other']} ended otherwise; "
-               f"{nan_out} printed a nan or inf in the thermo output before they ended.")
+               f"with finite values inside the bounds of `check` (local CFL number <= 1, "
+               f"rho <= 10 rho0) but broke the energy or speed bound, {count['other']} ended "
+               f"otherwise; {nan_out} printed a nan or inf in the thermo output before they "
+               f"ended.  'bound broken at step' is the first thermo step (every "
+               f"{args.every}) at which the run broke the energy or speed bound of this "
+               f"benchmark; 'stopped by check at step' the step named by the ERROR of "
+               f"`check yes`.")
     print("\n" + summary)
     argv_s = " ".join(argv)
     lines = [
