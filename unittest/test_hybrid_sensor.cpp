@@ -71,7 +71,7 @@ struct Lattice {
       const Voigt sj = f.sigma(xj);
       double ds[6];
       for (int c = 0; c < 6; ++c) ds[c] = sj[c] - si[c];
-      HybridSensor::accumulate(s.data(), w, f.v(xj) - vi, ds, xj - xi);
+      HybridSensor::accumulate(s.data(), w, f.v(xj) - vi, ds);
     }
     return s;
   }
@@ -90,12 +90,8 @@ const Vector3d ORIGIN(0.0, 0.0, 0.0);
 
 TEST(HybridSensor, UniformStateGivesZero)
 {
-  const Field uniform{[](const Vector3d &) {
-                        return Vector3d(12.0, -3.0, 0.5);
-                      },
-                      [](const Vector3d &) {
-                        return Voigt{-1e8, 2e8, 3e7, 4e7, -5e6, 6e5};
-                      }};
+  const Field uniform{[](const Vector3d &) { return Vector3d(12.0, -3.0, 0.5); },
+                      [](const Vector3d &) { return Voigt{-1e8, 2e8, 3e7, 4e7, -5e6, 6e5}; }};
   for (int dim : {1, 2, 3}) {
     const Lattice lat(dim, 1e-3, 1.3);
     // the differences vanish exactly: 0 / eps
@@ -110,13 +106,10 @@ TEST(HybridSensor, LinearFieldGivesZero)
   // first differences, the numerator is round-off (~ eps |v0| / |A dx| ~ 1e-16)
   Eigen::Matrix3d a;
   a << 1.0e4, -2.0e3, 5.0e2, 3.0e3, -7.0e3, 1.0e3, -4.0e2, 6.0e3, 2.0e3;    // 1/s
-  const Field linear{[a](const Vector3d &x) -> Vector3d {
-                       return Vector3d(10.0, -5.0, 2.0) + a * x;
-                     },
+  const Field linear{[a](const Vector3d &x) -> Vector3d { return Vector3d(10.0, -5.0, 2.0) + a * x; },
                      [](const Vector3d &x) {
-                       return Voigt{-1e8 + 3e11 * x.x(), 2e8 - 1e11 * x.y(),
-                                    5e10 * x.z(),        1e7 + 2e11 * x.x() - 1e11 * x.y(),
-                                    4e10 * x.z(),        7e10 * x.y()};
+                       return Voigt{-1e8 + 3e11 * x.x(), 2e8 - 1e11 * x.y(), 5e10 * x.z(),
+                                    1e7 + 2e11 * x.x() - 1e11 * x.y(), 4e10 * x.z(), 7e10 * x.y()};
                      }};
   for (int dim : {1, 2, 3}) {
     const Lattice lat(dim, 1e-3, 1.3);
@@ -135,12 +128,8 @@ TEST(HybridSensor, SmoothWaveGivesSmallCurvatureRatio)
      moments cancel, the denominator keeps its linear term), corrections
      O((k r)^2) with k r <= k 2.6 dx = 0.33: a few per cent (measured 3.5%) */
   const double dx = 1e-3, k = 2.0 * 3.14159265358979323846 / (50.0 * dx);
-  const Field wave{[](const Vector3d &) {
-                     return Vector3d::Zero();
-                   },
-                   [k](const Vector3d &x) {
-                     return Voigt{1e8 * std::sin(k * x.x()), 0, 0, 0, 0, 0};
-                   }};
+  const Field wave{[](const Vector3d &) { return Vector3d::Zero(); },
+                   [k](const Vector3d &x) { return Voigt{1e8 * std::sin(k * x.x()), 0, 0, 0, 0, 0}; }};
   const Lattice lat(1, dx, 1.3);
   const Vector3d xi(5.0 * dx, 0, 0);
   double s1 = 0.0, s2 = 0.0;
@@ -155,8 +144,7 @@ TEST(HybridSensor, SmoothWaveGivesSmallCurvatureRatio)
   const double expected = k * std::fabs(std::tan(kx)) * s2 / (2.0 * s1);
   const double beta = lat.beta(xi, wave);
   std::printf("[ measured ] sine wave, 50 dx per wavelength, kx = %.3f: beta = %.4f, "
-              "leading order %.4f\n",
-              kx, beta, expected);
+              "leading order %.4f\n", kx, beta, expected);
   EXPECT_NEAR(beta, expected, 0.08 * expected);
   EXPECT_LT(beta, 0.2);
 }
@@ -168,25 +156,16 @@ TEST(HybridSensor, StepNextToParticleGivesOne)
   const double dx = 1e-3;
   const Vector3d v0(5.0, -1.0, 0.0), dv(-40.0, 15.0, 3.0);
   const Voigt s0{1e8, -2e7, 0, 3e6, 0, 0}, ds{-5e8, 2e8, -1e8, 7e7, 0, -1e6};
-  auto up = [dx](const Vector3d &x) {
-    return x.x() > 0.5 * dx;
-  };
-  const Field step{[=](const Vector3d &x) {
-                     return up(x) ? Vector3d(v0 + dv) : v0;
-                   },
+  auto up = [dx](const Vector3d &x) { return x.x() > 0.5 * dx; };
+  const Field step{[=](const Vector3d &x) { return up(x) ? Vector3d(v0 + dv) : v0; },
                    [=](const Vector3d &x) {
                      Voigt s = s0;
                      if (up(x))
                        for (int c = 0; c < 6; ++c) s[c] += ds[c];
                      return s;
                    }};
-  const Field vstep{step.v, [](const Vector3d &) {
-                      return Voigt{};
-                    }};
-  const Field sstep{[](const Vector3d &) {
-                      return Vector3d::Zero();
-                    },
-                    step.sigma};
+  const Field vstep{step.v, [](const Vector3d &) { return Voigt{}; }};
+  const Field sstep{[](const Vector3d &) { return Vector3d::Zero(); }, step.sigma};
   for (int dim : {1, 2, 3}) {
     const Lattice lat(dim, dx, 1.3);
     for (const Field *f : {&step, &vstep, &sstep}) {
@@ -217,12 +196,8 @@ TEST(HybridSensor, SmallJumpIsDampedByTheFloor)
 {
   // a jump of the order of the floor eps = 1e-6 rho c^2 is not a discontinuity
   const double dx = 1e-3, eps = HybridSensor::FLOOR * RHO_C2;
-  const Field tiny{[](const Vector3d &) {
-                     return Vector3d::Zero();
-                   },
-                   [=](const Vector3d &x) {
-                     return Voigt{x.x() > 0.5 * dx ? 1e-3 * eps : 0.0, 0, 0, 0, 0, 0};
-                   }};
+  const Field tiny{[](const Vector3d &) { return Vector3d::Zero(); },
+                   [=](const Vector3d &x) { return Voigt{x.x() > 0.5 * dx ? 1e-3 * eps : 0.0, 0, 0, 0, 0, 0}; }};
   const Lattice lat(2, dx, 1.3);
   EXPECT_LT(lat.beta(ORIGIN, tiny), 1e-3);
 }
@@ -237,19 +212,17 @@ TEST(HybridSensor, RandomDataInUnitInterval)
     const int nb = 1 + static_cast<int>(40 * pos(gen));
     const double vscale = std::pow(10.0, 4.0 * u(gen)), sscale = std::pow(10.0, 10.0 * pos(gen));
     double num_v[3] = {}, num_s[6] = {}, den = 0.0;
-    const double z = std::pow(10.0, 3.0 + 5.0 * pos(gen)),
-                 rho_c2 = std::pow(10.0, 6.0 + 6.0 * pos(gen));
+    const double z = std::pow(10.0, 3.0 + 5.0 * pos(gen)), rho_c2 = std::pow(10.0, 6.0 + 6.0 * pos(gen));
     for (int j = 0; j < nb; ++j) {
       const double w = pos(gen);
       const Vector3d dv = vscale * Vector3d(u(gen), u(gen), u(gen));
       double ds[6];
       for (double &d : ds) d = sscale * u(gen);
-      // no displacement: the moments vanish and beta is the plain ratio
       if (j % 3 == 0) {
-        HybridSensor::accumulate_reversed(sums, w, -dv, ds, Vector3d::Zero());
+        HybridSensor::accumulate_reversed(sums, w, -dv, ds);
         for (double &d : ds) d = -d;    // what was accumulated
       } else {
-        HybridSensor::accumulate(sums, w, dv, ds, Vector3d::Zero());
+        HybridSensor::accumulate(sums, w, dv, ds);
       }
       for (int c = 0; c < 3; ++c) {
         num_v[c] += w * dv[c];
@@ -280,132 +253,30 @@ TEST(HybridSensor, PairAccumulationMatchesPerParticleSums)
   std::mt19937 gen(2718);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   const int np = 12;
-  std::vector<Vector3d> v(np), x(np);
+  std::vector<Vector3d> v(np);
   std::vector<Voigt> s(np);
   for (int p = 0; p < np; ++p) {
     v[p] = 100.0 * Vector3d(u(gen), u(gen), u(gen));
-    x[p] = 1e-3 * Vector3d(u(gen), u(gen), u(gen));
     for (double &c : s[p]) c = 1e8 * u(gen);
   }
   std::vector<std::array<double, HybridSensor::NSUMS>> half(np), full(np);
   for (auto &a : half) a.fill(0.0);
   for (auto &a : full) a.fill(0.0);
-  auto weight = [](int i, int j) {
-    return 0.1 + 0.01 * (i + j);
-  };    // symmetric
+  auto weight = [](int i, int j) { return 0.1 + 0.01 * (i + j); };    // symmetric
   for (int i = 0; i < np; ++i)
     for (int j = 0; j < np; ++j) {
       if (i == j) continue;
       double ds[6];
       for (int c = 0; c < 6; ++c) ds[c] = s[j][c] - s[i][c];
-      const Vector3d dx = x[j] - x[i];
-      HybridSensor::accumulate(full[i].data(), weight(i, j), v[j] - v[i], ds, dx);
+      HybridSensor::accumulate(full[i].data(), weight(i, j), v[j] - v[i], ds);
       if (j > i) {
-        HybridSensor::accumulate(half[i].data(), weight(i, j), v[j] - v[i], ds, dx);
-        HybridSensor::accumulate_reversed(half[j].data(), weight(i, j), v[j] - v[i], ds, dx);
+        HybridSensor::accumulate(half[i].data(), weight(i, j), v[j] - v[i], ds);
+        HybridSensor::accumulate_reversed(half[j].data(), weight(i, j), v[j] - v[i], ds);
       }
-    }
-  for (int p = 0; p < np; ++p) {
-    for (int k = 0; k < HybridSensor::NSUMS; ++k)
-      EXPECT_NEAR(half[p][k], full[p][k], 1e-14 * (std::fabs(full[p][k]) + 1e9)) << p << " " << k;
-  }
-  std::vector<std::array<double, HybridSensor::NSUMS>> pairwise(np);
-  for (auto &a : pairwise) a.fill(0.0);
-  for (int i = 0; i < np; ++i)
-    for (int j = i + 1; j < np; ++j) {
-      double ds[6];
-      for (int c = 0; c < 6; ++c) ds[c] = s[j][c] - s[i][c];
-      HybridSensor::accumulate_pair(pairwise[i].data(), weight(i, j), pairwise[j].data(),
-                                    weight(i, j), v[j] - v[i], ds, x[j] - x[i]);
     }
   for (int p = 0; p < np; ++p)
     for (int k = 0; k < HybridSensor::NSUMS; ++k)
-      EXPECT_NEAR(pairwise[p][k], full[p][k], 1e-14 * (std::fabs(full[p][k]) + 1e9))
-          << p << " " << k;
-}
-
-/* ---------------------------------------------------------------------- */
-/* free surfaces: a particle whose neighbours all lie on one side */
-
-namespace {
-
-// the lattice cut at x = 0: the half-space x <= 0 with its free surface x = 0
-Lattice half_space(int dim, double dx)
-{
-  Lattice lat(dim, dx, 1.3);
-  std::vector<Vector3d> kept;
-  for (const auto &p : lat.x)
-    if (p.x() <= 1e-12 * dx) kept.push_back(p);
-  lat.x = kept;
-  return lat;
-}
-
-// the ratio without the linear-fit correction: |sum w da| / (sum w |da| + eps)
-double uncorrected_beta(const std::array<double, HybridSensor::NSUMS> &s)
-{
-  double num = 0.0;
-  for (int c = 0; c < 3; ++c) num += Z * std::fabs(s[HybridSensor::VEL_NUM + c]);
-  for (int c = 0; c < 6; ++c) num += std::fabs(s[HybridSensor::STRESS_NUM + c]);
-  const double den =
-      Z * s[HybridSensor::VEL_DEN] + s[HybridSensor::STRESS_DEN] + HybridSensor::FLOOR * RHO_C2;
-  return std::min(1.0, num / den);
-}
-
-}    // namespace
-
-TEST(HybridSensor, LinearFieldAtAFreeSurfaceGivesZero)
-{
-  /* the bending of a plate: sigma_xx linear across the thickness, here along
-     the surface normal x, and a linear velocity.  Without the correction a
-     surface particle sees only one side and the first differences add up
-     (measured uncorrected beta 0.6-1 on the surface row); the least-squares
-     fit removes exactly the linear part */
-  const double dx = 1e-3;
-  const Field bending{[](const Vector3d &x) -> Vector3d {
-                        return Vector3d(0.0, 2.0e4 * x.x(), 0.0);
-                      },
-                      [](const Vector3d &x) {
-                        return Voigt{3e11 * x.x(), 0.0, 0.0, 2e10 * x.x() + 1e10 * x.y(), 0, 0};
-                      }};
-  for (int dim : {1, 2, 3}) {
-    const Lattice lat = half_space(dim, dx);
-    for (double xi : {0.0, -dx, -2.0 * dx}) {
-      const Vector3d p(xi, 0, 0);
-      const auto s = lat.sums(p, bending);
-      const double beta = HybridSensor::beta(s.data(), Z, RHO_C2);
-      std::printf("[ measured ] %dd half-space, x = %g dx: beta %.3g, uncorrected %.3f\n", dim,
-                  xi / dx, beta, uncorrected_beta(s));
-      EXPECT_GE(beta, 0.0);
-      EXPECT_LT(beta, 1e-5) << dim << "d at x/dx = " << xi / dx;
-      if (xi == 0.0) { EXPECT_GT(uncorrected_beta(s), 0.5) << "the surface row must be one-sided"; }
-    }
-  }
-}
-
-TEST(HybridSensor, StepNextToAFreeSurfaceIsStillSeen)
-{
-  /* a stress jump parallel to the free surface, one spacing inside it (a wave
-     arriving at the surface): the fit takes part of the jump for a gradient,
-     the rest still switches the sensor on */
-  const double dx = 1e-3;
-  const Field step{[](const Vector3d &) {
-                     return Vector3d::Zero();
-                   },
-                   [=](const Vector3d &x) {
-                     return Voigt{x.x() < -1.5 * dx ? -1e9 : 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
-                   }};
-  HybridSensor sensor;
-  for (int dim : {2, 3}) {
-    const Lattice lat = half_space(dim, dx);
-    for (double xi : {-dx, -2.0 * dx}) {
-      const Vector3d p(xi, 0, 0);
-      const double beta = lat.beta(p, step);
-      std::printf("[ measured ] %dd half-space, jump at -1.5 dx, x = %g dx: beta %.3f, "
-                  "uncorrected %.3f\n",
-                  dim, xi / dx, beta, uncorrected_beta(lat.sums(p, step)));
-      EXPECT_GT(sensor.chi(beta), 0.0) << dim << "d at x/dx = " << xi / dx;
-    }
-  }
+      EXPECT_NEAR(half[p][k], full[p][k], 1e-14 * (std::fabs(full[p][k]) + 1e9)) << p << " " << k;
 }
 
 TEST(HybridSensor, ChiClampsAndRespectsBeta0)

@@ -164,8 +164,7 @@ void PairSPHSolid::compute(int eflag, int vflag)
 ------------------------------------------------------------------------- */
 
 SPHSOLID_ALWAYS_INLINE void PairSPHSolid::sensor_pair(int i, int j, double w, const Vector3d &dv,
-                                                      const Vector3d &dx, double *sums_i,
-                                                      double *sums_j, bool image)
+                                                      double *sums_i, double *sums_j, bool image)
 {
   const double dp = pressure[j] - pressure[i];
   const double *si = state.s[i], *sj = state.s[j];
@@ -179,17 +178,17 @@ SPHSOLID_ALWAYS_INLINE void PairSPHSolid::sensor_pair(int i, int j, double w, co
   }
   for (int c = 0; c < 6; c++) dsigma[c] = kj * sj[c] - ki * si[c] - (c < 3 ? dp : 0.0);
   if (!image) {
-    HybridSensor::accumulate_pair(sums_i, volume[j] * w, sums_j, volume[i] * w, dv, dsigma, dx);
+    HybridSensor::accumulate_pair(sums_i, volume[j] * w, sums_j, volume[i] * w, dv, dsigma);
     return;
   }
   // j sees the image of i: the reflected differences
-  HybridSensor::accumulate_pair(sums_i, volume[j] * w, nullptr, 0.0, dv, dsigma, dx);
+  HybridSensor::accumulate_pair(sums_i, volume[j] * w, nullptr, 0.0, dv, dsigma);
   if (!sums_j) return;
   double dsigma_j[6];
   for (int c = 0; c < 6; c++) dsigma[c] = -dsigma[c];
   Axisymmetric::reflect_voigt(dsigma, dsigma_j);
   HybridSensor::accumulate_pair(sums_j, volume[i] * w, nullptr, 0.0, -Axisymmetric::reflect(dv),
-                                dsigma_j, -Axisymmetric::reflect(dx));
+                                dsigma_j);
 }
 
 /* ----------------------------------------------------------------------
@@ -323,7 +322,7 @@ template <bool RZ> void PairSPHSolid::pair_loop_geometry(int iifrom, int iito, c
       }
 
       if (use_sensor)
-        sensor_pair(i, j, kv.w, ps.j.v - vi, d, out.sums + HybridSensor::NSUMS * i,
+        sensor_pair(i, j, kv.w, ps.j.v - vi, out.sums + HybridSensor::NSUMS * i,
                     j_side ? out.sums + HybridSensor::NSUMS * j : nullptr, image);
 
       if (vflag_either && !image)
@@ -486,8 +485,8 @@ void PairSPHSolid::sensor_pass(int nlocal, int nall)
       const double w = kernel.evaluate(std::sqrt(r2), kscale[itype * ntypes1 + jtype]).w;
       const double vxj = image ? -v[j][0] : v[j][0];
       const Vector3d dv(vxj - v[i][0], v[j][1] - v[i][1], v[j][2] - v[i][2]);
-      sensor_pair(i, j, w, dv, Vector3d(dx, dy, dz), sums[i],
-                  (j != i && (newton_pair || j < nlocal)) ? sums[j] : nullptr, image);
+      sensor_pair(i, j, w, dv, sums[i], (j != i && (newton_pair || j < nlocal)) ? sums[j] : nullptr,
+                  image);
     }
   }
   if (newton_pair) {

@@ -98,9 +98,8 @@ class PairSPHSolid : public Pair {
   void grow_scratch();
   void local_state(int nall);
   void finish_rates(int nlocal);
-  void sensor_pair(int i, int j, double w, const SPHSolid::Vector3d &dv,
-                   const SPHSolid::Vector3d &dx, double *sums_i, double *sums_j,
-                   bool image = false);
+  void sensor_pair(int i, int j, double w, const SPHSolid::Vector3d &dv, double *sums_i,
+                   double *sums_j, bool image = false);
   void check_axisymmetric_positions();
   double sensor_chi(int i) const;
   void sensor_pass(int nlocal, int nall);
