@@ -390,9 +390,15 @@ void FixSPHSolid::check_state()
   const tagint *tag = atom->tag;
 
   bigint bad = NO_BAD_ATOM;
-  double value = 0.0;
+  const int nthreads = pair->thread_count();
+  (void) nthreads;
+#if defined(_OPENMP)
+#pragma omp parallel for num_threads(nthreads) schedule(static) reduction(min \
+                                                                          : bad) if (nthreads > 1)
+#endif
   for (int i = 0; i < atom->nlocal; i++) {
     if (!(mask[i] & groupbit) || !pair->material(type[i])) continue;
+    double value;
     const int q = bad_quantity(i, value);
     if (q >= 0) bad = std::min(bad, (bigint) tag[i] * NQUANTITY + q);
   }
