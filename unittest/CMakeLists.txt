@@ -21,8 +21,10 @@ add_executable(test_physics
 target_link_libraries(test_physics PRIVATE sphsolid_physics GTest::gtest_main)
 target_compile_options(test_physics PRIVATE ${SPHSOLID_WARNINGS})
 # the shipped material files, parsed by one test
+# (and the example's own material file, parsed by another)
 target_compile_definitions(test_physics PRIVATE
-  SPHSOLID_POTENTIALS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../potentials")
+  SPHSOLID_POTENTIALS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../potentials"
+  SPHSOLID_EXAMPLES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../examples")
 gtest_discover_tests(test_physics PROPERTIES LABELS physics)
 
 # ---------------------------------------------------------------------------

@@ -207,6 +207,78 @@ TEST(MaterialFile, ShippedAluminium)
   EXPECT_EQ(el->longitudinal_sound_speed(el->rho0, 0.0), al->longitudinal_sound_speed(al->rho0, 0.0));
 }
 
+/* the soil of examples/bolide-soil (Tillotson with granite's hot-state parameters and
+   the soil's small-strain moduli, see that file): the small-strain wave speed is the
+   paper's c_L, weak shocks (the 1 km/s precursor) follow the linear shock law
+   Us = c0 + 1.5 up of the earlier Mie-Gruneisen soil and strong ones stay within 10 % of
+   it, and hot expanded soil loses its pressure with its density (the Mie-Gruneisen soil
+   kept gamma0 rho0 e at any density) with a sound speed that stays bounded (it tends to
+   the ideal gas's) */
+TEST(MaterialFile, BolideSoilTillotson)
+{
+  const std::string path = std::string(SPHSOLID_EXAMPLES_DIR) + "/bolide-soil/bolide.sphsolid";
+  std::ifstream in(path);
+  ASSERT_TRUE(in) << "cannot open " << path;
+  std::stringstream buf;
+  buf << in.rdbuf();
+  const MaterialLibrary lib = parse_material_file(buf.str(), path);
+  EXPECT_EQ(lib.units, "si");
+  const auto soil = lib.find("soil_dry_bolide");
+  ASSERT_TRUE(soil);
+  ASSERT_STREQ(soil->eos->name(), "tillotson");
+  const double rho0 = soil->rho0;
+  EXPECT_EQ(rho0, 1900.0);
+  EXPECT_NEAR(soil->longitudinal_sound_speed(rho0, 0.0), 2400.0, 1.0);
+  const double c0 = std::sqrt(soil->eos->bulk_sound_speed_sq(rho0, 0.0));
+  EXPECT_NEAR(c0, 1888.3, 0.1);
+
+  // the principal Hugoniot: for a particle speed up the shock speed Us solves
+  // p(rho0 Us / (Us - up), up^2 / 2) = rho0 Us up; the root above the acoustic limit
+  // by bisection (the residual is negative at Us -> infinity, positive near up)
+  auto shock_speed = [&](double up) {
+    auto residual = [&](double us) {
+      return soil->pressure(rho0 * us / (us - up), 0.5 * up * up) - rho0 * us * up;
+    };
+    double lo = 1.05 * up + c0 * 0.5, hi = 10.0 * (c0 + 2.0 * up);
+    EXPECT_GT(residual(lo), 0.0) << up;
+    EXPECT_LT(residual(hi), 0.0) << up;
+    for (int k = 0; k < 200; ++k) {
+      const double mid = 0.5 * (lo + hi);
+      (residual(mid) > 0.0 ? lo : hi) = mid;
+    }
+    return 0.5 * (lo + hi);
+  };
+  // weak shocks (the precursor of the 1 km/s impact, up of 0.1-0.3 km/s at 1-8 m):
+  // within 1 % (B is set for that, second order in mu)
+  for (double up : {50.0, 300.0})
+    EXPECT_NEAR(shock_speed(up), c0 + 1.5 * up, 0.01 * (c0 + 1.5 * up)) << up;
+  // strong shocks (the 10 km/s impact, up of several km/s): slower than the line, by
+  // 2.9 % at 1 km/s and 8.6 % at 6 km/s (the quadratic cold term of Tillotson)
+  for (double up : {1000.0, 3000.0, 6000.0}) {
+    EXPECT_LT(shock_speed(up), c0 + 1.5 * up) << up;
+    EXPECT_GT(shock_speed(up), 0.9 * (c0 + 1.5 * up)) << up;
+  }
+
+  // hot (e = 30 MJ/kg, above Ecv = 18 MJ/kg) expanded soil: p falls with the density
+  // towards the ideal gas a rho e (a = 0.5), c_B stays of order sqrt(a (1 + a) e)
+  const double e = 30.0e6;
+  double previous = soil->pressure(rho0, e);
+  for (double ratio : {0.8, 0.5, 0.36, 0.2, 0.1, 0.01}) {
+    const double rho = ratio * rho0, p = soil->pressure(rho, e);
+    EXPECT_LT(p, previous) << ratio;
+    EXPECT_GT(p, 0.0) << ratio;
+    if (ratio <= 0.5) { EXPECT_LT(p, 1.05 * 0.5 * rho * e) << ratio; }
+    const double c2 = soil->eos->bulk_sound_speed_sq(rho, e);
+    EXPECT_TRUE(std::isfinite(c2)) << ratio;
+    // a (1 + a) e = 0.75 e; the Mie-Gruneisen soil had c_B^2 ~ gamma0 rho0 p / rho^2,
+    // 2.7e9 m^2/s^2 (52 km/s) at 0.1 rho0
+    EXPECT_LT(c2, 4.0 * 0.75 * e) << ratio;
+    if (ratio <= 0.1) { EXPECT_LT(c2, 1.5 * 0.75 * e) << ratio; }
+    previous = p;
+  }
+  EXPECT_LT(soil->pressure(0.1 * rho0, e), 0.1 * soil->pressure(rho0, e));
+}
+
 /* ---------------------------------------------------------------------- */
 /* errors: file name, line number and a telling phrase */
 
