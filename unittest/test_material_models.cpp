@@ -403,6 +403,57 @@ TEST(Tillotson, LimitsOfCompressionAndVapour)
   EXPECT_EQ(g.pressure(1.1 * rho0, -10.0), g.pressure(1.1 * rho0, 0.0));
 }
 
+/* in expansion the cold term A mu + B mu^2 never pushes: with B > A (the soil of
+   examples/bolide-soil, B = 1.5 A) it would be positive below rho/rho0 = 1 - A/B and
+   B - A > 0 at rho -> 0; it is limited to 0 there (sph_eos.h).  p stays continuous at
+   1 - A/B, the sound speed finite, and for B <= A nothing changes */
+TEST(Tillotson, ColdExpandedTermNeverPushes)
+{
+  const double rho0 = 1900.0, A = 6.775e9, B = 1.5 * A;
+  const TillotsonEos soil(rho0, A, B, 0.5, 0.5, 5.0, 5.0, 16.0e6, 3.5e6, 18.0e6);
+  // cold (e = 0) expanded states: tension down to 1 - A/B, none below
+  const double edge = 1.0 - A / B;    // 1/3
+  for (double ratio : {0.9, 0.7, 0.5, 0.4, 0.34}) {
+    const double mu = ratio - 1.0;
+    EXPECT_NEAR(soil.pressure(ratio * rho0, 0.0), A * mu + B * mu * mu, 1e-9 * A) << ratio;
+    EXPECT_LT(soil.pressure(ratio * rho0, 0.0), 0.0) << ratio;
+  }
+  for (double ratio : {0.33, 0.25, 0.1, 0.01, 1e-6}) {
+    EXPECT_EQ(soil.pressure(ratio * rho0, 0.0), 0.0) << ratio;
+    EXPECT_EQ(soil.region(ratio * rho0, 0.0), TillotsonEos::COLD_EXPANDED);
+    const double c2 = soil.bulk_sound_speed_sq(ratio * rho0, 0.0);
+    EXPECT_TRUE(std::isfinite(c2)) << ratio;
+    EXPECT_GT(c2, 0.0) << ratio;
+  }
+  // continuous at the edge (the cold term is 0 on both sides), also with energy
+  const double h = 1e-12;
+  for (double e : {0.0, 1.0e6, 3.4e6}) {
+    const double lo = soil.pressure(edge * (1 - h) * rho0, e);
+    const double hi = soil.pressure(edge * (1 + h) * rho0, e);
+    EXPECT_NEAR(lo, hi, 1e-9 * A) << e;
+  }
+  // warm cold-expanded states keep their thermal pressure (a + b/omega) rho e >= 0
+  EXPECT_GT(soil.pressure(0.2 * rho0, 1.0e6), 0.0);
+  // the intermediate blend uses the limited p_c too: not negative at 0.2 rho0
+  const double e_mid = 0.5 * (3.5e6 + 18.0e6);
+  EXPECT_GE(soil.pressure(0.2 * rho0, e_mid), 0.0);
+
+  // B <= A: A mu + B mu^2 <= 0 on -1 < mu < 0, the cold expanded pressure unchanged
+  struct Cold {
+    TillotsonEos eos;
+    double rho0, A, B;
+  };
+  for (const Cold &c :
+       {Cold{basalt(), 2700.0, 26.7e9, 26.7e9}, Cold{granite(), 2680.0, 18e9, 18e9},
+        Cold{TillotsonEos(2700.0, 75.2e9, 65.0e9, 0.5, 1.63, 5.0, 5.0, 5.0e6, 3.0e6, 13.9e6),
+             2700.0, 75.2e9, 65.0e9}})
+    for (double ratio : {0.9, 0.5, 0.2, 0.01}) {
+      const double mu = ratio - 1.0;
+      EXPECT_NEAR(c.eos.pressure(ratio * c.rho0, 0.0), c.A * mu + c.B * mu * mu, 1e-12 * c.A)
+          << c.A << " " << ratio;
+    }
+}
+
 TEST(Tillotson, RejectsBadCoefficients)
 {
   auto make = [](std::vector<double> c) {

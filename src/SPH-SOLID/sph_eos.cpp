@@ -123,7 +123,8 @@ TillotsonEos::Region TillotsonEos::region(double rho, double e) const
   return INTERMEDIATE;
 }
 
-// p_c = (a + b/omega) rho e + A mu + B mu^2, omega = 1 + e / (E0 eta^2)
+// p_c = (a + b/omega) rho e + A mu + B mu^2, omega = 1 + e / (E0 eta^2); in expansion
+// the cold term A mu + B mu^2 is limited to <= 0 (sph_eos.h)
 TillotsonEos::State TillotsonEos::compressed(double rho, double e) const
 {
   const double eta = rho / rho0_;
@@ -131,9 +132,15 @@ TillotsonEos::State TillotsonEos::compressed(double rho, double e) const
   const double w = 1.0 + e / (E0_ * eta * eta);
   // d omega/d rho = -2 (omega - 1) / rho, d omega/d e = 1 / (E0 eta^2) = (omega - 1) / e
   const double energy = (a_ + b_ / w) * rho * e;
+  double cold = A_ * mu + B_ * mu * mu;
+  double dcold_drho = (A_ + 2.0 * B_ * mu) / rho0_;
+  if (mu < 0.0 && cold > 0.0) {
+    cold = 0.0;
+    dcold_drho = 0.0;
+  }
   State s;
-  s.p = energy + A_ * mu + B_ * mu * mu;
-  s.dpdrho = (a_ + b_ / w) * e + 2.0 * b_ * e * (w - 1.0) / (w * w) + (A_ + 2.0 * B_ * mu) / rho0_;
+  s.p = energy + cold;
+  s.dpdrho = (a_ + b_ / w) * e + 2.0 * b_ * e * (w - 1.0) / (w * w) + dcold_drho;
   s.dpde = (a_ + b_ / w) * rho - b_ * rho * (w - 1.0) / (w * w);
   return s;
 }

@@ -84,6 +84,17 @@ class MieGruneisenEos : public EquationOfState {
    p is continuous everywhere: p_e = p_c at rho = rho0 (z = 0, mu = 0), and
    the blend meets p_c at Eiv and p_e at Ecv.  p(rho0, 0) = 0.
 
+   Cold term in expansion: for mu < 0, A mu + B mu^2 is limited to <= 0.  With
+   B > A it would turn positive below rho/rho0 = 1 - A/B and reach B - A at
+   rho -> 0: a cold, stretched solid pushing itself apart with a pressure of
+   the order of its bulk modulus, which makes its density collapse (measured:
+   the soil of examples/bolide-soil, B = 1.5 A, stopped with a non-positive
+   density at the crater wall in geometry rz at 1 km/s).  The limit is the
+   cohesion running out: the tension falls to zero at 1 - A/B and stays zero.
+   p stays continuous (the cold term is 0 on both sides of 1 - A/B); dp/drho
+   has a kink there.  For B <= A (the granite, basalt and aluminium of
+   potentials/) A mu + B mu^2 <= 0 on -1 < mu < 0 and nothing changes.
+
    The energy terms are for e >= 0 (the energy above the reference state):
    a negative e (round-off of the energy equation) is evaluated as e = 0,
    which also keeps omega >= 1 away from its pole.
