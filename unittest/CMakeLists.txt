@@ -230,14 +230,14 @@ set_tests_properties(AxisymmetricExample.Quick PROPERTIES
 # end of the geometry rz section
 
 # Bolide into soil over concrete (issue 5, examples/bolide-soil): the quick
-# mode of each speed (2d, dx = 0.1 m, about 20 s of CPU each) runs and
-# run.py --check asserts: the end time is reached (no non-finite state), the
-# momentum is conserved, damage and plastic strain stay in the impact zone,
-# no wave reaches the sides, and at 1 km/s the precursor outruns the impactor
-# at the soil's wave speed (c_L).  BolideSoilExample.AsIssued10000 adds the
-# criterion of issue 5 this scene does not meet, the Mach cone (README.md of
-# the example, "What is not met"): DISABLED, ctest lists it as not run; run
-# it by hand:
+# mode of each speed (2d, dx = 0.1 m, about 20 s of CPU each; and in geometry
+# rz, QuickRz*) runs and run.py --check asserts: the end time is reached (no
+# non-finite state), the momentum and the energy are conserved, damage and
+# plastic strain stay in the impact zone, no wave reaches the sides, and at
+# 1 km/s the precursor outruns the impactor at the soil's wave speed (c_L).
+# BolideSoilExample.AsIssued10000 adds the criterion of issue 5 this scene
+# does not meet, the Mach cone (README.md of the example, "What is not met"):
+# DISABLED, ctest lists it as not run; run it by hand:
 #   python examples/bolide-soil/run.py --mode quick --check --as-issued
 # All of them: ctest -R BolideSoil.
 # ---------------------------------------------------------------------------
@@ -248,6 +248,14 @@ foreach(bolide_speed 10000 1000)
                    --plugin-dir $<TARGET_FILE_DIR:sphsolidplugin>
                    --outdir ${CMAKE_CURRENT_BINARY_DIR}/bolide_soil_quick_${bolide_speed})
   set_tests_properties(BolideSoilExample.Quick${bolide_speed}
+    PROPERTIES TIMEOUT 300 LABELS "python;lammps;example;bolide")
+  # the same in geometry rz (the impactor is the sphere; half the particles)
+  add_test(NAME BolideSoilExample.QuickRz${bolide_speed}
+           COMMAND ${SPHSOLID_PYTHON} ${CMAKE_SOURCE_DIR}/examples/bolide-soil/run.py
+                   --mode quick --geometry rz --speed ${bolide_speed} --check
+                   --lmp ${SPHSOLID_LMP_EXE} --plugin-dir $<TARGET_FILE_DIR:sphsolidplugin>
+                   --outdir ${CMAKE_CURRENT_BINARY_DIR}/bolide_soil_quick_rz_${bolide_speed})
+  set_tests_properties(BolideSoilExample.QuickRz${bolide_speed}
     PROPERTIES TIMEOUT 300 LABELS "python;lammps;example;bolide")
 endforeach()
 add_test(NAME BolideSoilExample.AsIssued10000

@@ -7,14 +7,17 @@ picture them.
     python examples/bolide-soil/run.py --mode full --np 2      # 2d dx = 0.05 m, 3d dx = 0.25 m (1 km/s)
     python examples/bolide-soil/run.py --mode layered --check   # 1 km/s to 7 ms: into the slab
     python examples/bolide-soil/run.py --mode quick --analyse-only
+    python examples/bolide-soil/run.py --mode quick --geometry rz   # axisymmetric (2d cases)
 
 A case runs, in this directory,
 
     [mpirun -np NP] lmp -in in.bolide -var dim D -var speed V -var dx DX -var tend T
         -var halfwidth W -var out <outdir>/<case> -log <outdir>/<case>.log
 
-(LAMMPS_PLUGIN_PATH set to the plugin build).  Per case <case> = bolide_<D>d_v<V>_dx<DX>
-it writes to results/<mode>/ (or --outdir):
+(LAMMPS_PLUGIN_PATH set to the plugin build; --geometry rz adds -var geometry rz and runs
+only the mode's 2d cases, as rings about the y axis: the half plane x >= 0, masses per
+radian).  Per case <case> = bolide_<D>d_v<V>_dx<DX> (rz: bolide_rz_v<V>_dx<DX>) it writes
+to results/<mode>/ (or --outdir):
 
   <case>_snapshots.png  pressure (top row) and speed (bottom row) at 5 times: the paper's
                         figures 8 and 9 (a 3d case shows the slice |z0| < 0.75 dx)
@@ -28,7 +31,8 @@ it writes to results/<mode>/ (or --outdir):
 
 --check exits 1 unless: the run reached its end time (fix sph/solid check yes stops at
 the first non-finite state), the y momentum drifts by less than MOMENTUM_TOL of m v
-within each run of the erosion loop, damage and plastic strain appear within the impact
+and the total energy by less than ENERGY_TOL of itself within each run of the erosion
+loop, damage and plastic strain appear within the impact
 zone and not beyond FAR, no wave reached the side boundaries, and, at 1 km/s, the first
 arrival at every probe precedes the impactor and the front speed (probes >= 4 m deep) is
 within 10% of c_L and of the soil's wave speed at the amplitude measured there.
@@ -59,6 +63,8 @@ RHO = {1: 7890.0, 2: 1900.0, 3: 2400.0}     # impactor, soil, concrete (in.bolid
 MASS = 10000.0                 # kg, the impactor
 R_IMP = (3.0 * MASS / (4.0 * np.pi * RHO[1])) ** (1.0 / 3.0)
 MOMENTUM_TOL = 1.0e-8          # relative drift of p_y within a run (measured: see README)
+ENERGY_TOL = 1.0e-3            # relative drift of the total energy within a run (measured
+                               # 0.6-3.6e-5 in the quick, full and rz cases: see README)
 ZONE = 4.0                     # m: the impact zone, |r| from the first contact point
 FAR = 6.0                      # m: beyond this no particle may be failed or yielded much
 EPSP_MARK = 0.05               # plastic strain that counts as "yielded much"
@@ -71,24 +77,36 @@ FAR_PROBES = 4                 # the front speed is fitted over probes 4 m deep 
 # the "layered" case (tend 7 ms, wider) follows it into the slab and back.
 MODES = {
     "quick": [(2, 10000.0, 0.1, 1.0e-3, 10.0), (2, 1000.0, 0.1, 3.5e-3, 10.0)],
-    # full 10 km/s ends at 0.55 ms: at dx = 0.05 m the run stops at 0.58 ms (README.md)
-    "full": [(2, 10000.0, 0.05, 0.55e-3, 10.0), (2, 1000.0, 0.05, 3.5e-3, 10.0),
+    # full 10 km/s: 1 ms as the quick one (with the Mie-Gruneisen soil it stopped at
+    # 0.58 ms, README.md)
+    "full": [(2, 10000.0, 0.05, 1.0e-3, 10.0), (2, 1000.0, 0.05, 3.5e-3, 10.0),
              (3, 1000.0, 0.25, 3.5e-3, 9.0)],     # 3d at 10 km/s stops (README.md)
     "layered": [(2, 1000.0, 0.1, 7.0e-3, 20.0)],
+    # rz against 3d on the same spacing: the full mode's 3d case and its axisymmetric
+    # twin, run as `--mode rz3d --geometry rz` and `--mode rz3d --dim 3`
+    "rz3d": [(2, 1000.0, 0.25, 3.5e-3, 9.0), (3, 1000.0, 0.25, 3.5e-3, 9.0)],
 }
 T_CONCRETE = 10.0 / 2600.0     # s, first arrival at the concrete (1 km/s front speed)
 
 
-def case_name(dim, speed, dx, tend=None):
-    return f"bolide_{dim}d_v{speed:.0f}_dx{dx:g}" + (f"_t{1e3 * tend:g}ms" if tend and
-                                                     tend > T_CONCRETE else "")
+def case_name(dim, speed, dx, tend=None, geometry="cartesian"):
+    shape = "rz" if geometry == "rz" else f"{dim}d"
+    return f"bolide_{shape}_v{speed:.0f}_dx{dx:g}" + (f"_t{1e3 * tend:g}ms" if tend and
+                                                      tend > T_CONCRETE else "")
+
+
+def ring_factor(geometry):
+    """rz masses are per radian: 2 pi turns a sum of masses into that of the whole rings"""
+    return 2.0 * np.pi if geometry == "rz" else 1.0
 
 
 def run_case(args, dim, speed, dx, tend, halfwidth, outdir):
-    name = case_name(dim, speed, dx, tend)
+    name = case_name(dim, speed, dx, tend, args.geometry)
     cmd = [args.lmp, "-in", "in.bolide", "-var", "dim", str(dim), "-var", "speed", repr(speed),
            "-var", "dx", repr(dx), "-var", "tend", repr(tend), "-var", "halfwidth",
            repr(halfwidth), "-var", "images", "1" if args.images else "0",
+           "-var", "geometry", args.geometry,
+           "-var", "potentials", str(REPO / "potentials"),
            "-var", "out", str(outdir / name), "-log", str(outdir / f"{name}.log"),
            "-screen", "none"]
     if args.np > 1:
@@ -167,7 +185,8 @@ def read_probes(path):
 
 
 def radius(d, dim):
-    """distance from the first contact point (0, 0[, 0]) and from the axis"""
+    """distance from the first contact point (0, 0[, 0]) and from the axis (rz: x is the
+    distance from the axis, as in 2d |x|)"""
     if dim == 3:
         axis = np.hypot(d["x"], d["z"])
     else:
@@ -175,7 +194,7 @@ def radius(d, dim):
     return np.hypot(axis, d["y"]), axis
 
 
-def crater_radius(d, dim, dx):
+def crater_radius(d, dim, dx, geometry="cartesian"):
     """radius of the crater mouth: walking out from the axis in bins of dx through the
     surface band (the two lattice rows below y = 0), the first of three consecutive bins
     that each hold at least half their undisturbed number of target particles at more
@@ -185,7 +204,14 @@ def crater_radius(d, dim, dx):
     rho0 = np.select([d["type"] == 2, d["type"] == 3], [RHO[2], RHO[3]], RHO[1])
     band = (d["type"] >= 2) & (d["y"] > -2.0 * dx) & (d["y"] < 0.0) & (d["rho"] > 0.5 * rho0)
     counts, edges = np.histogram(axis[band], bins=np.arange(0.0, 20.0, dx))
-    full = 4.0 if dim == 2 else 4.0 * np.pi * (edges[:-1] + 0.5 * dx) / dx
+    # undisturbed count per bin: two rows of 2 (both sides of the axis), rz 1 (x >= 0),
+    # 3d the two layers of an annulus
+    if geometry == "rz":
+        full = 2.0
+    elif dim == 2:
+        full = 4.0
+    else:
+        full = 4.0 * np.pi * (edges[:-1] + 0.5 * dx) / dx
     filled = counts >= 0.5 * full
     run3 = np.nonzero(filled[:-2] & filled[1:-1] & filled[2:])[0]
     return float(edges[run3[0]]) if run3.size else float("nan")
@@ -252,8 +278,9 @@ def precursor(probes, cols, t0):
     """first arrival at each probe (p above 5% of the probe's peak), the impactor's
     arrival at the probe depth, the front speed fitted over the probes FAR_PROBES deep
     and deeper, and the speed expected there from the probes' peak pressures: the
-    elastic-shock estimate Us = c_L + s up with rho0 Us up = p (s = 1.5 of
-    bolide.sphsolid), which tends to c_L as the wave weakens"""
+    elastic-shock estimate Us = c_L + s up with rho0 Us up = p (s = 1.5: the weak-shock
+    slope of the Tillotson soil of bolide.sphsolid, whose B is set for it), which tends
+    to c_L as the wave weakens"""
     t = probes[:, 1]
     depth = PROBE_SPACING * np.arange(1, probes.shape[1] - 1)
     arr, peak = [], []
@@ -293,7 +320,7 @@ def holsapple(speed, gravity=9.81, rho_t=RHO[2]):
             "radius": kr * volume ** (1.0 / 3.0)}
 
 
-def picture_snapshots(name, snaps, dim, dx, speed, path):
+def picture_snapshots(name, snaps, dim, dx, speed, path, geometry="cartesian"):
     times = np.array([t for t, _ in snaps])
     pick = sorted({int(np.argmin(np.abs(times - f * times[-1]))) for f in (0.1, 0.3, 0.5, 0.75, 1.0)})
     d0 = snaps[0][1]
@@ -313,14 +340,14 @@ def picture_snapshots(name, snaps, dim, dx, speed, path):
                                 rasterized=True)
         for ax in axes[:, j]:
             ax.set_aspect("equal")
-            ax.set_xlim(-min(10, x.max()), min(10, x.max()))
+            ax.set_xlim(0 if geometry == "rz" else -min(10, x.max()), min(10, x.max()))
             ax.set_ylim(-12.2, 3)
             ax.set_title(f"t = {1e3 * t:.2f} ms", fontsize=8)
             ax.tick_params(labelsize=6)
     fig.colorbar(a0, ax=axes[0, :].tolist(), label="pressure (Pa, symlog)", shrink=0.8)
     fig.colorbar(a1, ax=axes[1, :].tolist(), label="speed (m/s)", shrink=0.8)
     fig.suptitle(f"{name}: iron bolide 10 t at {speed / 1e3:g} km/s into 10 m soil over 2 m "
-                 f"concrete ({'plane strain' if dim == 2 else '3d, slice |z0| < 0.75 dx'}, "
+                 f"concrete ({'axisymmetric, r = x' if geometry == 'rz' else 'plane strain' if dim == 2 else '3d, slice |z0| < 0.75 dx'}, "
                  f"dx = {dx:g} m)", fontsize=9)
     fig.savefig(path, dpi=110)
     plt.close(fig)
@@ -332,7 +359,8 @@ def picture_series(name, cols, t0, crater, path):
     ax[0, 0].plot(t, cols["c_total[1]"], label="kinetic")
     ax[0, 0].plot(t, cols["c_total[2]"], label="internal")
     ax[0, 0].plot(t, cols["c_total[3]"], label="total")
-    ax[0, 0].set_ylabel("energy (J%s)" % ("/m" if "2d" in name else ""))
+    ax[0, 0].set_ylabel("energy (J%s)" % ("/m" if "2d" in name else "/rad" if "rz" in name
+                                          else ""))
     ax[0, 0].legend(fontsize=7)
     ax[0, 1].plot(t, cols["c_total[5]"], label="p_y, whole system")
     ax[0, 1].plot(t, cols["c_timp[5]"], label="p_y, impactor")
@@ -415,8 +443,9 @@ def picture_probes(name, probes, depth, arr, timp, path):
     plt.close(fig)
 
 
-def analyse(dim, speed, dx, tend, halfwidth, outdir):
-    name = case_name(dim, speed, dx, tend)
+def analyse(dim, speed, dx, tend, halfwidth, outdir, geometry="cartesian"):
+    name = case_name(dim, speed, dx, tend, geometry)
+    ring = ring_factor(geometry)
     cols, natoms, nsteps, loop, deleted = read_log(outdir / f"{name}.log")
     t0 = dx / speed                      # first contact (in.bolide: v_t0)
     p0 = abs(cols["c_total[5]"][0])
@@ -443,7 +472,7 @@ def analyse(dim, speed, dx, tend, halfwidth, outdir):
     r, _ = radius(last, dim)
     damaged = last["damage"] >= 0.5
     yielded = last["plastic_strain"] >= EPSP_MARK
-    crater = [(ts - t0, crater_radius(d, dim, dx)) for ts, d in snaps if ts > t0]
+    crater = [(ts - t0, crater_radius(d, dim, dx, geometry)) for ts, d in snaps if ts > t0]
     # side boundaries: the fastest particle of the outer columns (|x| or |z| > W - dx)
     side = np.abs(last["x"]) > halfwidth - dx
     if dim == 3:
@@ -451,14 +480,16 @@ def analyse(dim, speed, dx, tend, halfwidth, outdir):
     side &= last["type"] > 1
     v_side = float(np.max(np.hypot(last["vx"][side], last["vy"][side]))) if side.any() else 0.0
     out = {
-        "name": name, "dim": dim, "speed": speed, "dx": dx, "tend": tend,
+        "name": name, "dim": dim, "geometry": geometry, "speed": speed, "dx": dx, "tend": tend,
         "halfwidth": halfwidth, "natoms": natoms, "steps": nsteps, "loop": loop,
         "t_end": float(t_end), "deleted": deleted,
         "p_drift": float(drift / p0), "p_removed": float(removed_p / p0),
         "e_drift": float(e_drift / cols["c_total[3]"][0]),
         "e_removed": float(removed_e / cols["c_total[3]"][0]),
         "rho_max": float(cols["c_rhomax"].max()), "p_max": float(cols["c_pmax"].max()),
-        "damaged_mass": float(cols["c_dmass"][-1]), "ejecta": float(cols["c_ejecta"][-1]),
+        # rz: the whole rings (2 pi times the per-radian sums), comparable with 3d
+        "damaged_mass": float(ring * cols["c_dmass"][-1]),
+        "ejecta": float(ring * cols["c_ejecta"][-1]),
         "n_damaged": int(damaged.sum()), "n_yielded": int(yielded.sum()),
         "r_damaged_max": float(r[damaged].max()) if damaged.any() else 0.0,
         "r_yielded_max": float(r[yielded].max()) if yielded.any() else 0.0,
@@ -467,8 +498,10 @@ def analyse(dim, speed, dx, tend, halfwidth, outdir):
         "n_yielded_far": int((yielded & (r > FAR)).sum()),
         "epsp_far_max": float(last["plastic_strain"][r > FAR].max()),
         "n_damaged_zone": int((damaged & (r < ZONE)).sum()),
-        "concrete_damaged_mass": float(np.sum(last["damage"][last["type"] == 3])
-                                       * RHO[3] * dx ** dim),
+        "concrete_damaged_mass": float(np.sum(last["damage"][last["type"] == 3]
+                                              * (2.0 * np.pi * last["x"][last["type"] == 3]
+                                                 if geometry == "rz" else 1.0))
+                                       * RHO[3] * dx ** (2 if geometry == "rz" else dim)),
         "concrete_failed": int((damaged & (last["type"] == 3)).sum()),
         "n_yielded_zone": int((yielded & (r < ZONE)).sum()),
         "v_side": v_side, "crater": crater, "penetration": float(-cols["c_ymin"].min()),
@@ -478,7 +511,7 @@ def analyse(dim, speed, dx, tend, halfwidth, outdir):
     if wt.exists():
         w = wt.read_text().split()
         out["wall"], out["np"] = float(w[0]), int(w[1])
-    picture_snapshots(name, snaps, dim, dx, speed, outdir / f"{name}_snapshots.png")
+    picture_snapshots(name, snaps, dim, dx, speed, outdir / f"{name}_snapshots.png", geometry)
     picture_series(name, cols, t0, crater, outdir / f"{name}_series.png")
     if speed > C_L_SOIL:
         cone = mach_cone(snaps, cols, dim, dx, t0)
@@ -509,6 +542,8 @@ def checks(r, as_issued):
          r["t_end"] >= r["tend"]),
         (f"p_y drift within runs {r['p_drift']:.2e} < {MOMENTUM_TOL:g} of m v",
          r["p_drift"] < MOMENTUM_TOL),
+        (f"total energy drift within runs {r['e_drift']:.2e} < {ENERGY_TOL:g} of E",
+         r["e_drift"] < ENERGY_TOL),
         (f"damage >= 0.5 in the impact zone (r < {ZONE:g} m): {r['n_damaged_zone']} particles",
          r["n_damaged_zone"] > 0),
         (f"plastic strain >= {EPSP_MARK:g} in the impact zone: {r['n_yielded_zone']} particles",
@@ -596,6 +631,9 @@ def main():
     ap.add_argument("--mode", choices=tuple(MODES), default="quick")
     ap.add_argument("--speed", type=float, nargs="+", help="only the cases of these speeds")
     ap.add_argument("--dim", type=int, nargs="+", help="only the cases of these dimensions")
+    ap.add_argument("--geometry", choices=("cartesian", "rz"), default="cartesian",
+                    help="rz: the mode's 2d cases as axisymmetric runs (pair_style sph/solid "
+                         "geometry rz; the 3d cases are skipped)")
     ap.add_argument("--np", type=int, default=1, help="MPI ranks (default 1)")
     ap.add_argument("--lmp", default=str(REPO / ".venv" / "bin" / "lmp"))
     ap.add_argument("--mpirun", default=str(REPO / ".venv" / "bin" / "mpirun"))
@@ -614,15 +652,19 @@ def main():
     outdir = outdir.resolve()
     outdir.mkdir(parents=True, exist_ok=True)
     cases = [c for c in MODES[args.mode] if (not args.speed or c[1] in args.speed)
-             and (not args.dim or c[0] in args.dim)]
+             and (not args.dim or c[0] in args.dim)
+             and (args.geometry != "rz" or c[0] == 2)]
+    if not cases:
+        ap.error(f"no case of mode {args.mode} matches --speed {args.speed} --dim {args.dim} "
+                 f"--geometry {args.geometry} (rz runs only the 2d cases)")
     failed = False
     for dim, speed, dx, tend, halfwidth in cases:
-        name = case_name(dim, speed, dx, tend)
+        name = case_name(dim, speed, dx, tend, args.geometry)
         try:
             if not args.analyse_only:
                 wall = run_case(args, dim, speed, dx, tend, halfwidth, outdir)
                 print(f"{name}: {wall:.0f} s", flush=True)
-            r = analyse(dim, speed, dx, tend, halfwidth, outdir)
+            r = analyse(dim, speed, dx, tend, halfwidth, outdir, args.geometry)
             (outdir / f"{name}.json").write_text(json.dumps(r, indent=1) + "\n")
             if not args.keep_dumps and not args.analyse_only:
                 (outdir / f"{name}.dump").unlink()
