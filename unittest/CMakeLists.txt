@@ -258,6 +258,16 @@ foreach(bolide_speed 10000 1000)
   set_tests_properties(BolideSoilExample.QuickRz${bolide_speed}
     PROPERTIES TIMEOUT 300 LABELS "python;lammps;example;bolide")
 endforeach()
+# 10 km/s without erosion, to 0.5 ms: the hot expanded soil must not stall the
+# CFL timestep (run.py DT_FLOOR; the Mie-Gruneisen soil, whose thermal pressure
+# does not fall with the density, collapsed it to 0.06 of its first value)
+add_test(NAME BolideSoilExample.NoErosion10000
+         COMMAND ${SPHSOLID_PYTHON} ${CMAKE_SOURCE_DIR}/examples/bolide-soil/run.py
+                 --mode noerosion --check --lmp ${SPHSOLID_LMP_EXE}
+                 --plugin-dir $<TARGET_FILE_DIR:sphsolidplugin>
+                 --outdir ${CMAKE_CURRENT_BINARY_DIR}/bolide_soil_noerosion)
+set_tests_properties(BolideSoilExample.NoErosion10000
+  PROPERTIES TIMEOUT 300 LABELS "python;lammps;example;bolide")
 add_test(NAME BolideSoilExample.AsIssued10000
          COMMAND ${SPHSOLID_PYTHON} ${CMAKE_SOURCE_DIR}/examples/bolide-soil/run.py
                  --mode quick --speed 10000 --check --as-issued --lmp ${SPHSOLID_LMP_EXE}

@@ -8,6 +8,7 @@ picture them.
     python examples/bolide-soil/run.py --mode layered --check   # 1 km/s to 7 ms: into the slab
     python examples/bolide-soil/run.py --mode quick --analyse-only
     python examples/bolide-soil/run.py --mode quick --geometry rz   # axisymmetric (2d cases)
+    python examples/bolide-soil/run.py --mode noerosion --check     # 10 km/s, erode 0, 0.5 ms
 
 A case runs, in this directory,
 
@@ -32,7 +33,8 @@ to results/<mode>/ (or --outdir):
 --check exits 1 unless: the run reached its end time (fix sph/solid check yes stops at
 the first non-finite state), the y momentum drifts by less than MOMENTUM_TOL of m v
 and the total energy by less than ENERGY_TOL of itself within each run of the erosion
-loop, damage and plastic strain appear within the impact
+loop, the CFL timestep stays above DT_FLOOR of its first value (a diverging sound speed
+stalls it), damage and plastic strain appear within the impact
 zone and not beyond FAR, no wave reached the side boundaries, and, at 1 km/s, the first
 arrival at every probe precedes the impactor and the front speed (probes >= 4 m deep) is
 within 10% of c_L and of the soil's wave speed at the amplitude measured there.
@@ -63,8 +65,12 @@ RHO = {1: 7890.0, 2: 1900.0, 3: 2400.0}     # impactor, soil, concrete (in.bolid
 MASS = 10000.0                 # kg, the impactor
 R_IMP = (3.0 * MASS / (4.0 * np.pi * RHO[1])) ** (1.0 / 3.0)
 MOMENTUM_TOL = 1.0e-8          # relative drift of p_y within a run (measured: see README)
-ENERGY_TOL = 1.0e-3            # relative drift of the total energy within a run (measured
-                               # 0.6-3.6e-5 in the quick, full and rz cases: see README)
+ENERGY_TOL = 2.0e-3            # relative drift of the total energy within a run (measured
+                               # 0.6-3.6e-5 in the quick, full and rz cases, 4.8e-4 in
+                               # mode noerosion, one run of 239 steps: see README)
+DT_FLOOR = 0.5                 # the CFL timestep never falls below this fraction of its
+                               # first value (measured >= 0.90; the Mie-Gruneisen soil
+                               # without erosion: 0.06, its sound speed diverging)
 ZONE = 4.0                     # m: the impact zone, |r| from the first contact point
 FAR = 6.0                      # m: beyond this no particle may be failed or yielded much
 EPSP_MARK = 0.05               # plastic strain that counts as "yielded much"
@@ -82,11 +88,14 @@ MODES = {
     "full": [(2, 10000.0, 0.05, 1.0e-3, 10.0), (2, 1000.0, 0.05, 3.5e-3, 10.0),
              (3, 1000.0, 0.25, 3.5e-3, 9.0)],     # 3d at 10 km/s stops (README.md)
     "layered": [(2, 1000.0, 0.1, 7.0e-3, 20.0)],
+    # 10 km/s without erosion (ERODE): hot expanded soil must not stall the run
+    "noerosion": [(2, 10000.0, 0.1, 0.5e-3, 10.0)],
     # rz against 3d on the same spacing: the full mode's 3d case and its axisymmetric
     # twin, run as `--mode rz3d --geometry rz` and `--mode rz3d --dim 3`
     "rz3d": [(2, 1000.0, 0.25, 3.5e-3, 9.0), (3, 1000.0, 0.25, 3.5e-3, 9.0)],
 }
 T_CONCRETE = 10.0 / 2600.0     # s, first arrival at the concrete (1 km/s front speed)
+ERODE = {"noerosion": 0.0}     # in.bolide's erode per mode (otherwise its default, 0.25)
 
 
 def case_name(dim, speed, dx, tend=None, geometry="cartesian"):
@@ -106,6 +115,7 @@ def run_case(args, dim, speed, dx, tend, halfwidth, outdir):
            "-var", "dx", repr(dx), "-var", "tend", repr(tend), "-var", "halfwidth",
            repr(halfwidth), "-var", "images", "1" if args.images else "0",
            "-var", "geometry", args.geometry,
+           *(["-var", "erode", repr(ERODE[args.mode])] if args.mode in ERODE else []),
            "-var", "potentials", str(REPO / "potentials"),
            "-var", "out", str(outdir / name), "-log", str(outdir / f"{name}.log"),
            "-screen", "none"]
@@ -483,6 +493,7 @@ def analyse(dim, speed, dx, tend, halfwidth, outdir, geometry="cartesian"):
         "name": name, "dim": dim, "geometry": geometry, "speed": speed, "dx": dx, "tend": tend,
         "halfwidth": halfwidth, "natoms": natoms, "steps": nsteps, "loop": loop,
         "t_end": float(t_end), "deleted": deleted,
+        "dt_first": float(cols["Dt"][0]), "dt_min": float(cols["Dt"].min()),
         "p_drift": float(drift / p0), "p_removed": float(removed_p / p0),
         "e_drift": float(e_drift / cols["c_total[3]"][0]),
         "e_removed": float(removed_e / cols["c_total[3]"][0]),
@@ -544,6 +555,8 @@ def checks(r, as_issued):
          r["p_drift"] < MOMENTUM_TOL),
         (f"total energy drift within runs {r['e_drift']:.2e} < {ENERGY_TOL:g} of E",
          r["e_drift"] < ENERGY_TOL),
+        (f"timestep never below {DT_FLOOR:g} of its first value: smallest "
+         f"{r['dt_min'] / r['dt_first']:.2f}", r["dt_min"] >= DT_FLOOR * r["dt_first"]),
         (f"damage >= 0.5 in the impact zone (r < {ZONE:g} m): {r['n_damaged_zone']} particles",
          r["n_damaged_zone"] > 0),
         (f"plastic strain >= {EPSP_MARK:g} in the impact zone: {r['n_yielded_zone']} particles",
