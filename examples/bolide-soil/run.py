@@ -4,7 +4,7 @@ picture them.
 
     python examples/bolide-soil/run.py --mode quick            # 2d, dx = 0.1 m, both speeds
     python examples/bolide-soil/run.py --mode quick --speed 1000 --check
-    python examples/bolide-soil/run.py --mode full --np 2      # 2d dx = 0.05 m, 3d dx = 0.25 m (1 km/s)
+    python examples/bolide-soil/run.py --mode full --np 2      # 2d dx = 0.05 m, 3d dx = 0.25 m
     python examples/bolide-soil/run.py --mode layered --check   # 1 km/s to 7 ms: into the slab
     python examples/bolide-soil/run.py --mode quick --analyse-only
     python examples/bolide-soil/run.py --mode quick --geometry rz   # axisymmetric (2d cases)
@@ -86,7 +86,7 @@ MODES = {
     # full 10 km/s: 1 ms as the quick one (with the Mie-Gruneisen soil it stopped at
     # 0.58 ms, README.md)
     "full": [(2, 10000.0, 0.05, 1.0e-3, 10.0), (2, 1000.0, 0.05, 3.5e-3, 10.0),
-             (3, 1000.0, 0.25, 3.5e-3, 9.0)],     # 3d at 10 km/s stops (README.md)
+             (3, 1000.0, 0.25, 3.5e-3, 9.0), (3, 10000.0, 0.25, 1.0e-3, 9.0)],
     "layered": [(2, 1000.0, 0.1, 7.0e-3, 20.0)],
     # 10 km/s without erosion (ERODE): hot expanded soil must not stall the run
     "noerosion": [(2, 10000.0, 0.1, 0.5e-3, 10.0)],
