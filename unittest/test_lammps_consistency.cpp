@@ -52,6 +52,18 @@ Snapshot run_newton(Config c, bool newton, int nsteps)
   return snapshot(lmp);
 }
 
+/* two runs of the same column after 50 steps: positions, velocities, density and
+   stress (relative, see compare()), plastic strain and internal energy within tol */
+void expect_same_state(const Snapshot &ref, const Snapshot &other, double dx, double tol,
+                       const std::string &what)
+{
+  const SnapshotDiff d = compare(ref, other, dx);
+  std::printf("[ MEASURED ] %-42s after 50 steps: %s\n", what.c_str(), d.str().c_str());
+  EXPECT_LT(d.max(), tol) << what << ": " << d.str();
+  EXPECT_LT(max_abs_diff(ref.epsp, other.epsp), tol * (max_abs(ref.epsp) + 1e-30)) << what;
+  EXPECT_LT(max_abs_diff(ref.e, other.e), tol * max_abs(ref.e)) << what;
+}
+
 }    // namespace
 
 class NewtonOnOff : public ::testing::TestWithParam<NewtonCase> {};
@@ -61,12 +73,7 @@ TEST_P(NewtonOnOff, SameState)
   const Config &c = GetParam().config;
   const Snapshot on = run_newton(c, true, 50);
   const Snapshot off = run_newton(c, false, 50);
-  const SnapshotDiff d = compare(on, off, c.dx);
-  std::printf("[ MEASURED ] newton on/off %-28s after 50 steps: %s\n", GetParam().name.c_str(),
-              d.str().c_str());
-  EXPECT_LT(d.max(), 1e-10) << d.str();
-  EXPECT_LT(max_abs_diff(on.epsp, off.epsp), 1e-10 * (max_abs(on.epsp) + 1e-30));
-  EXPECT_LT(max_abs_diff(on.e, off.e), 1e-10 * max_abs(on.e));
+  expect_same_state(on, off, c.dx, 1e-10, "newton on/off " + GetParam().name);
 }
 
 /* `loop full` (the default, vectorised, every pair evaluated by both atoms) against
@@ -81,12 +88,7 @@ TEST_P(LoopFullHalf, SameState)
   half.pair_extra += " loop half";
   const Snapshot a = run_newton(full, true, 50);
   const Snapshot b = run_newton(half, true, 50);
-  const SnapshotDiff d = compare(b, a, full.dx);
-  std::printf("[ MEASURED ] loop full/half %-28s after 50 steps: %s\n", GetParam().name.c_str(),
-              d.str().c_str());
-  EXPECT_LT(d.max(), 1e-12) << d.str();
-  EXPECT_LT(max_abs_diff(a.epsp, b.epsp), 1e-12 * (max_abs(b.epsp) + 1e-30));
-  EXPECT_LT(max_abs_diff(a.e, b.e), 1e-12 * max_abs(b.e));
+  expect_same_state(b, a, full.dx, 1e-12, "loop full/half " + GetParam().name);
   // the runs are not trivially the same: the column moved
   EXPECT_GT(max_abs_diff(a.v, std::vector<double>(a.v.size(), a.v[0])), 1.0);
 }

@@ -183,15 +183,21 @@ TEST(MaterialFile, NoTrailingNewline)
   ASSERT_EQ(lib.materials.size(), 1u);
 }
 
+// the whole text of a file
+static std::string file_text(const std::string &path)
+{
+  std::ifstream in(path);
+  std::stringstream buf;
+  buf << in.rdbuf();
+  return buf.str();
+}
+
 // the shipped material file parses and carries the handbook aluminium
 TEST(MaterialFile, ShippedAluminium)
 {
   const std::string path = std::string(SPHSOLID_POTENTIALS_DIR) + "/aluminium.sphsolid";
-  std::ifstream in(path);
-  ASSERT_TRUE(in) << "cannot open " << path;
-  std::stringstream buf;
-  buf << in.rdbuf();
-  const MaterialLibrary lib = parse_material_file(buf.str(), path);
+  ASSERT_TRUE(std::ifstream(path).is_open()) << "cannot open " << path;
+  const MaterialLibrary lib = parse_material_file(file_text(path), path);
   EXPECT_EQ(lib.units, "si");
   const auto al = lib.find("al6061_t6");
   ASSERT_TRUE(al);
@@ -217,11 +223,8 @@ TEST(MaterialFile, ShippedAluminium)
 TEST(MaterialFile, BolideSoilTillotson)
 {
   const std::string path = std::string(SPHSOLID_EXAMPLES_DIR) + "/bolide-soil/bolide.sphsolid";
-  std::ifstream in(path);
-  ASSERT_TRUE(in) << "cannot open " << path;
-  std::stringstream buf;
-  buf << in.rdbuf();
-  const MaterialLibrary lib = parse_material_file(buf.str(), path);
+  ASSERT_TRUE(std::ifstream(path).is_open()) << "cannot open " << path;
+  const MaterialLibrary lib = parse_material_file(file_text(path), path);
   EXPECT_EQ(lib.units, "si");
   const auto soil = lib.find("soil_dry_bolide");
   ASSERT_TRUE(soil);

@@ -220,7 +220,7 @@ void PairSPHSolid::NeighbourBatch::reserve(int n)
   capacity = n;
   data.assign((size_t) NCOLUMNS * capacity, 0.0);
   j.assign(capacity, 0);
-  filled_inv_h = 0.0;
+  uniform_filled = false;
 }
 
 /* ----------------------------------------------------------------------
@@ -317,44 +317,32 @@ void PairSPHSolid::pair_loop_full(int iifrom, int iito, const PairSink &out, Nei
     double *__restrict nfy = nb.column(NeighbourBatch::FY);
     double *__restrict nfz = nb.column(NeighbourBatch::FZ);
     int *__restrict nj = nb.j.data();
-    // the neighbours within the cutoff, one column per quantity
+    // the neighbours within the cutoff, one column per quantity; when h is the same for
+    // all pairs its columns are filled once and the loop looks up no types
+    if (uniform && !nb.uniform_filled) {
+      std::fill(ninv_h, ninv_h + nb.capacity, kscale_i[itype].inv_h);
+      std::fill(namp, namp + nb.capacity, kscale_i[itype].amp);
+      std::fill(nh, nh + nb.capacity, h_i[itype]);
+      nb.uniform_filled = true;
+    }
+    const double uniform_cutsq = cutsq_i[itype];
     int n = 0;
-    if (uniform) {
-      // h is the same for all pairs: its columns were filled once
-      const SmoothingKernel::Scale &ks = kscale_i[itype];
-      if (nb.filled_inv_h != ks.inv_h) {
-        std::fill(ninv_h, ninv_h + nb.capacity, ks.inv_h);
-        std::fill(namp, namp + nb.capacity, ks.amp);
-        std::fill(nh, nh + nb.capacity, h_i[itype]);
-        nb.filled_inv_h = ks.inv_h;
-      }
-      const double cut = cutsq_i[itype];
-      for (int jj = 0; jj < jnum; jj++) {
-        const int j = jlist[jj] & NEIGHMASK;
-        const double dx = x0[3 * j] - xi0, dy = x0[3 * j + 1] - xi1, dz = x0[3 * j + 2] - xi2;
-        const double r2 = dx * dx + dy * dy + dz * dz;
-        ndx[n] = dx;
-        ndy[n] = dy;
-        ndz[n] = dz;
-        nr2[n] = r2;
-        nj[n] = j;
-        n += r2 < cut;
-      }
-    } else {
-      nb.filled_inv_h = 0.0;
-      for (int jj = 0; jj < jnum; jj++) {
-        const int j = jlist[jj] & NEIGHMASK;
+    for (int jj = 0; jj < jnum; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      const double dx = x0[3 * j] - xi0, dy = x0[3 * j + 1] - xi1, dz = x0[3 * j + 2] - xi2;
+      const double r2 = dx * dx + dy * dy + dz * dz;
+      ndx[n] = dx;
+      ndy[n] = dy;
+      ndz[n] = dz;
+      nr2[n] = r2;
+      nj[n] = j;
+      if (uniform) {
+        n += r2 < uniform_cutsq;
+      } else {
         const int jtype = type[j];
-        const double dx = x0[3 * j] - xi0, dy = x0[3 * j + 1] - xi1, dz = x0[3 * j + 2] - xi2;
-        const double r2 = dx * dx + dy * dy + dz * dz;
-        ndx[n] = dx;
-        ndy[n] = dy;
-        ndz[n] = dz;
-        nr2[n] = r2;
         ninv_h[n] = kscale_i[jtype].inv_h;
         namp[n] = kscale_i[jtype].amp;
         nh[n] = h_i[jtype];
-        nj[n] = j;
         n += (coupled_i[jtype] != 0) & (r2 < cutsq_i[jtype]);
       }
     }
@@ -1174,9 +1162,11 @@ void PairSPHSolid::init_style()
   }
   kernel = SmoothingKernel(kernel_kind, domain->dimension);
   comm_reverse = NREVERSE + (scheme.uses_sensor() ? (int) HybridSensor::NSUMS : 0);
-  // a change of scheme or astress between runs needs arrays grown afresh
+  // a change of scheme or astress between runs needs arrays grown afresh, and a change
+  // of h or kernel the h columns of the neighbour batches filled afresh
   nmax = 0;
   grow_scratch();
+  batches.clear();
 
   // geometry rz (mirror images), slip contacts and astress need the half loop
   bool slip = false;

@@ -115,7 +115,7 @@ class PairSPHSolid : public Pair {
     std::vector<double> data;    // NCOLUMNS columns of length `capacity`
     std::vector<int> j;          // the neighbours' atom indices
     int capacity = 0;
-    double filled_inv_h = 0.0;    // the uniform h columns hold these values (uniform_pairs)
+    bool uniform_filled = false;    // the h columns hold the h of uniform_pairs
     void reserve(int n);
     double *column(int c) { return data.data() + (size_t) c * capacity; }
   };
