@@ -93,6 +93,32 @@ TEST_P(LoopFullHalf, SameState)
   EXPECT_GT(max_abs_diff(a.v, std::vector<double>(a.v.size(), a.v[0])), 1.0);
 }
 
+/* A pair_style re-issued between runs with another kernel and the same h: the
+   neighbour batches of `loop full` cache per-type-pair kernel columns, which
+   must not survive the change (they once kept the old kernel's amplitude).
+   `run 0` with the cubic kernel fills them; the 50 steps that follow must be
+   those of a fresh wendland run. */
+TEST(ReissuedPairStyle, NewKernelSameHIsTheNewKernel)
+{
+  Config wendland = newton_config("hybrid", 3, "al6061_t6", "wendland", 1.3);
+  const Snapshot fresh = run_newton(wendland, true, 50);
+
+  Config cubic = wendland;
+  cubic.kernel = "cubic";
+  Lammps lmp;
+  lmp.commands(setup_commands(cubic));
+  lmp.command("run 0");
+  const std::vector<std::string> model = model_commands(wendland);
+  for (const std::string &line : model)
+    if (line.rfind("pair_", 0) == 0) lmp.command(line);
+  lmp.command("run 50");
+  expect_same_state(fresh, snapshot(lmp), wendland.dx, 1e-12, "re-issued pair_style");
+
+  // the two kernels differ enough at this h for a stale column to be seen
+  const Snapshot other = run_newton(cubic, true, 50);
+  EXPECT_GT(compare(fresh, other, wendland.dx).max(), 1e-4);
+}
+
 /* The periodic column: in serial the pairs across the periodic boundaries are
    the pairs with ghost atoms (a non-periodic serial run has none, newton does
    not matter there).  Gaussian with h = dx is the example's setting: lattice
