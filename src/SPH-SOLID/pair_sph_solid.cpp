@@ -273,6 +273,13 @@ void PairSPHSolid::pair_loop_full_kernel(int iifrom, int iito, const PairSink &o
    then one loop without branches over them, which the compiler vectorises;
    nothing is written to j.  The pair flux is the same function of the two
    states whichever atom computes it, so momentum is conserved to round-off. */
+// doubles per SIMD register of the build (the full loop pads its batches to whole registers)
+#if defined(__AVX512F__)
+constexpr int SIMD_PAD = 8;
+#else
+constexpr int SIMD_PAD = 4;
+#endif
+
 template <Scheme S, KernelKind K>
 void PairSPHSolid::pair_loop_full(int iifrom, int iito, const PairSink &out, NeighbourBatch &nb)
 {
@@ -305,7 +312,7 @@ void PairSPHSolid::pair_loop_full(int iifrom, int iito, const PairSink &out, Nei
 
     const int *jlist = firstneigh[i];
     const int jnum = numneigh[i];
-    nb.reserve(jnum);
+    nb.reserve(jnum + SIMD_PAD - 1);
     double *__restrict ndx = nb.column(NeighbourBatch::DX);
     double *__restrict ndy = nb.column(NeighbourBatch::DY);
     double *__restrict ndz = nb.column(NeighbourBatch::DZ);
@@ -316,7 +323,7 @@ void PairSPHSolid::pair_loop_full(int iifrom, int iito, const PairSink &out, Nei
     double *__restrict nfx = nb.column(NeighbourBatch::FX);
     double *__restrict nfy = nb.column(NeighbourBatch::FY);
     double *__restrict nfz = nb.column(NeighbourBatch::FZ);
-    int *__restrict nj = nb.j.data();
+    long *__restrict nj = nb.j.data();
     // the neighbours within the cutoff, one column per quantity; when h is the same for
     // all pairs its columns are filled once and the loop looks up no types
     if (uniform && !nb.uniform_filled) {
@@ -346,6 +353,20 @@ void PairSPHSolid::pair_loop_full(int iifrom, int iito, const PairSink &out, Nei
         n += (coupled_i[jtype] != 0) & (r2 < cutsq_i[jtype]);
       }
     }
+    /* padded to whole SIMD registers with i itself at twice the support radius, where
+       the kernel and its gradient are zero and so is every term of the sums: the loop
+       below then runs no scalar remainder (up to 3 pairs an atom at 3x the cost) */
+    const int npad = (n + SIMD_PAD - 1) / SIMD_PAD * SIMD_PAD;
+    const double pad_r = 2.0 * kern.support() * h_i[itype];
+    for (int k = n; k < npad; k++) {
+      ndx[k] = pad_r;
+      ndy[k] = ndz[k] = 0.0;
+      nr2[k] = pad_r * pad_r;
+      nj[k] = i;
+      ninv_h[k] = kscale_i[itype].inv_h;
+      namp[k] = kscale_i[itype].amp;
+      nh[k] = h_i[itype];
+    }
 
     double f0 = 0.0, f1 = 0.0, f2 = 0.0, drho = 0.0, de = 0.0;
     double l00 = 0.0, l01 = 0.0, l02 = 0.0, l10 = 0.0, l11 = 0.0, l12 = 0.0, l20 = 0.0, l21 = 0.0,
@@ -356,7 +377,7 @@ void PairSPHSolid::pair_loop_full(int iifrom, int iito, const PairSink &out, Nei
 #pragma omp simd reduction(+ : f0, f1, f2, drho, de, l00, l01, l02, l10, l11, l12, l20, l21, \
                                l22, sv0, sv1, sv2, ss0, ss1, ss2, ss3, ss4, ss5, sden_v, sden_s)
 #endif
-    for (int k = 0; k < n; k++) {
+    for (int k = 0; k < npad; k++) {
       const PairAtom &aj = pa[nj[k]];
       const double r = std::sqrt(nr2[k]);
       const double inv_r = 1.0 / r;

@@ -113,7 +113,9 @@ class PairSPHSolid : public Pair {
   struct NeighbourBatch {
     enum { DX, DY, DZ, R2, INV_H, AMP, H, FX, FY, FZ, NCOLUMNS };
     std::vector<double> data;    // NCOLUMNS columns of length `capacity`
-    std::vector<int> j;          // the neighbours' atom indices
+    // the neighbours' atom indices, 64-bit: with 32-bit ones GCC vectorises the loop 8
+    // lanes wide (two AVX2 registers per double), and its 25 sums no longer fit
+    std::vector<long> j;
     int capacity = 0;
     bool uniform_filled = false;    // the h columns hold the h of uniform_pairs
     void reserve(int n);
