@@ -8,6 +8,7 @@
 
 #include "lammps_test_support.h"
 
+#include "atom.h"
 #include "exceptions.h"
 
 #include <gtest/gtest.h>
@@ -458,6 +459,31 @@ TEST(StabilityCheck, TimestepAboveLocalCflStopsAtFirstStepWhileFinite)
   EXPECT_NE(what.find("numerically unstable"), std::string::npos) << what;
   // c_L of al6061_t6_elastic is 6145 m/s, the particles move at 20 m/s
   EXPECT_NEAR(number_after(what, CFL_QUANTITY), 1.2 * (6145.5 + 20.0) / CL, 0.005) << what;
+}
+
+TEST(StabilityCheck, NonFiniteValueStopsWithItsAtomAndQuantity)
+{
+  // a NaN plastic strain on atom 9 of an elastic column: the last quantity of the
+  // check's list, and one that no other atom's state depends on
+  Config c = base();
+  c.nblock = 10;
+  Lammps lmp;
+  lmp.commands(setup_commands(c));
+  LAMMPS_NS::Atom *atom = lmp.get()->atom;
+  auto *epsp = static_cast<double *>(atom->extract("d_sph_epsp"));
+  ASSERT_NE(epsp, nullptr);
+  for (int i = 0; i < atom->nlocal; i++)
+    if (atom->tag[i] == 9) epsp[i] = std::nan("");
+  std::string what;
+  try {
+    lmp.command("run 10");
+  } catch (LAMMPS_NS::LAMMPSException &e) {
+    what = e.what();
+  }
+  ASSERT_FALSE(what.empty()) << "a NaN plastic strain did not stop the run";
+  EXPECT_NE(what.find("Fix sph/solid: atom 9 has a non-finite plastic strain at step 1"),
+            std::string::npos)
+      << what;
 }
 
 TEST(StabilityCheck, CheckNoDisablesTheFiniteStateTests)

@@ -353,20 +353,28 @@ void FixSPHSolid::constitutive_update(int i, const SPHSolid::Material *m, bool e
 
 int FixSPHSolid::bad_quantity(int i, double &value) const
 {
-  const double *values[Q_NONPOSITIVE] = {atom->x[i],  atom->v[i], &state.rho[i],
-                                         &state.e[i], state.s[i], &state.epsp[i]};
-  const int sizes[Q_NONPOSITIVE] = {3, 3, 1, 1, 6, 1};
-  for (int k = 0; k < Q_NONPOSITIVE; k++)
-    for (int c = 0; c < sizes[k]; c++)
-      if (!std::isfinite(values[k][c])) return k;
+  // one test for the common case: the sum of the values is finite unless one is not
+  // (or they are so large that it overflows, which the per-value tests then let pass)
+  const double *x = atom->x[i], *v = atom->v[i], *s = state.s[i];
+  const double sum = (x[0] + x[1] + x[2]) + (v[0] + v[1] + v[2]) + (s[0] + s[1] + s[2]) +
+      (s[3] + s[4] + s[5]) + (state.rho[i] + state.e[i] + state.epsp[i]);
+  if (!std::isfinite(sum)) {
+    const double *values[Q_NONPOSITIVE] = {x, v, &state.rho[i], &state.e[i], s, &state.epsp[i]};
+    const int sizes[Q_NONPOSITIVE] = {3, 3, 1, 1, 6, 1};
+    for (int k = 0; k < Q_NONPOSITIVE; k++)
+      for (int c = 0; c < sizes[k]; c++)
+        if (!std::isfinite(values[k][c])) return k;
+  }
   if (state.rho[i] <= 0.0) return Q_NONPOSITIVE;
 
   const auto *m = pair->material(atom->type[i]);
   value = state.rho[i] / m->rho0;
   if (value > MAX_DENSITY_RATIO) return Q_COMPRESSION;
-  const double *v = atom->v[i];
   const double speed = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
-  const double c = m->sound_speed(m->point(state.rho[i], state.e[i], state.damage[i]));
+  /* c_L of the step's force evaluation (half a step old), not a new equation-of-state
+     evaluation, which was half the cost of the check: a blow-up takes many steps to
+     grow c_L + |v| past 1/C of its value */
+  const double c = pair->sound_speed_of(i);
   value = update->dt * (c + speed) / pair->smoothing_length(atom->type[i]);
   if (value > MAX_LOCAL_CFL) return Q_CFL;
   return -1;

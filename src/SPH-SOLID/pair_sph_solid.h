@@ -40,6 +40,8 @@ class PairSPHSolid : public Pair {
     return (type > 0 && type < (int) materials.size()) ? materials[type].get() : nullptr;
   }
   double smoothing_length(int type) const { return htype[type]; }
+  // c_L of local atom i at the last force evaluation (0 for a non-SPH type)
+  double sound_speed_of(int i) const { return soundspeed[i]; }
   // geometry rz: rings about the y axis, masses per radian (sph_axisymmetric.h)
   bool axisymmetric() const { return rz; }
   // smallest h / (c_L + |v|) over the local atoms of a group; BIG if there are none
