@@ -33,6 +33,7 @@
 #include <cstring>
 #include <fstream>
 #include <sstream>
+#include <type_traits>
 
 using namespace LAMMPS_NS;
 using namespace SPHSolid;
@@ -333,26 +334,31 @@ void PairSPHSolid::pair_loop_full(int iifrom, int iito, const PairSink &out, Nei
       nb.uniform_filled = true;
     }
     const double uniform_cutsq = cutsq_i[itype];
-    int n = 0;
-    for (int jj = 0; jj < jnum; jj++) {
-      const int j = jlist[jj] & NEIGHMASK;
-      const double dx = x0[3 * j] - xi0, dy = x0[3 * j + 1] - xi1, dz = x0[3 * j + 2] - xi2;
-      const double r2 = dx * dx + dy * dy + dz * dz;
-      ndx[n] = dx;
-      ndy[n] = dy;
-      ndz[n] = dz;
-      nr2[n] = r2;
-      nj[n] = j;
-      if (uniform) {
-        n += r2 < uniform_cutsq;
-      } else {
-        const int jtype = type[j];
-        ninv_h[n] = kscale_i[jtype].inv_h;
-        namp[n] = kscale_i[jtype].amp;
-        nh[n] = h_i[jtype];
-        n += (coupled_i[jtype] != 0) & (r2 < cutsq_i[jtype]);
+    // one loop, compiled for both cases: the test of `uniform` in it cost 1.4%
+    auto gather = [&](auto uniform_case) {
+      int n = 0;
+      for (int jj = 0; jj < jnum; jj++) {
+        const int j = jlist[jj] & NEIGHMASK;
+        const double dx = x0[3 * j] - xi0, dy = x0[3 * j + 1] - xi1, dz = x0[3 * j + 2] - xi2;
+        const double r2 = dx * dx + dy * dy + dz * dz;
+        ndx[n] = dx;
+        ndy[n] = dy;
+        ndz[n] = dz;
+        nr2[n] = r2;
+        nj[n] = j;
+        if constexpr (decltype(uniform_case)::value) {
+          n += r2 < uniform_cutsq;
+        } else {
+          const int jtype = type[j];
+          ninv_h[n] = kscale_i[jtype].inv_h;
+          namp[n] = kscale_i[jtype].amp;
+          nh[n] = h_i[jtype];
+          n += (coupled_i[jtype] != 0) & (r2 < cutsq_i[jtype]);
+        }
       }
-    }
+      return n;
+    };
+    const int n = uniform ? gather(std::true_type{}) : gather(std::false_type{});
     /* padded to whole SIMD registers with i itself at twice the support radius, where
        the kernel and its gradient are zero and so is every term of the sums: the loop
        below then runs no scalar remainder (up to 3 pairs an atom at 3x the cost) */
