@@ -374,110 +374,115 @@ void PairSPHSolid::pair_loop_full(int iifrom, int iito, const PairSink &out, Nei
       nh[k] = h_i[itype];
     }
 
-    double f0 = 0.0, f1 = 0.0, f2 = 0.0, drho = 0.0, de = 0.0;
-    double l00 = 0.0, l01 = 0.0, l02 = 0.0, l10 = 0.0, l11 = 0.0, l12 = 0.0, l20 = 0.0, l21 = 0.0,
-           l22 = 0.0;
-    double sv0 = 0.0, sv1 = 0.0, sv2 = 0.0, ss0 = 0.0, ss1 = 0.0, ss2 = 0.0, ss3 = 0.0, ss4 = 0.0,
-           ss5 = 0.0, sden_v = 0.0, sden_s = 0.0;
+    /* i's sums, one per SIMD lane: with `omp simd reduction` GCC 12 stored each of
+       the 25 sums twice per iteration (the sums spill: AVX2 has 16 registers) */
+    // clang-format off
+    enum { F0, F1, F2, DRHO, DE, L00, L01, L02, L10, L11, L12, L20, L21, L22,
+           SV0, SV1, SV2, SS0, SS1, SS2, SS3, SS4, SS5, SDEN_V, SDEN_S, NSUM };
+    // clang-format on
+    alignas(64) double lane[NSUM][SIMD_PAD] = {};
+    for (int kb = 0; kb < npad; kb += SIMD_PAD) {
 #if defined(_OPENMP)
-#pragma omp simd reduction(+ : f0, f1, f2, drho, de, l00, l01, l02, l10, l11, l12, l20, l21, \
-                               l22, sv0, sv1, sv2, ss0, ss1, ss2, ss3, ss4, ss5, sden_v, sden_s)
+#pragma omp simd
 #endif
-    for (int k = 0; k < npad; k++) {
-      const PairAtom &aj = pa[nj[k]];
-      const double r = std::sqrt(nr2[k]);
-      const double inv_r = 1.0 / r;
-      const double e0 = ndx[k] * inv_r, e1 = ndy[k] * inv_r, e2 = ndz[k] * inv_r;
-      const KernelValue kv = kern.evaluate_as<K>(r, ninv_h[k], namp[k]);
-      const double g = -kv.dwdr;
-      const double sj0 = aj.sigma[0], sj1 = aj.sigma[1], sj2 = aj.sigma[2], sj3 = aj.sigma[3],
-                   sj4 = aj.sigma[4], sj5 = aj.sigma[5];
-      const double vj0 = aj.v[0], vj1 = aj.v[1], vj2 = aj.v[2];
-      const double zj = aj.z, rhoj = aj.rho, inv_rhoj = aj.inv_rho, mj = aj.m, volj = aj.volume;
+      for (int l = 0; l < SIMD_PAD; l++) {
+        const int k = kb + l;
+        const PairAtom &aj = pa[nj[k]];
+        const double r = std::sqrt(nr2[k]);
+        const double inv_r = 1.0 / r;
+        const double e0 = ndx[k] * inv_r, e1 = ndy[k] * inv_r, e2 = ndz[k] * inv_r;
+        const KernelValue kv = kern.evaluate_as<K>(r, ninv_h[k], namp[k]);
+        const double g = -kv.dwdr;
+        const double sj0 = aj.sigma[0], sj1 = aj.sigma[1], sj2 = aj.sigma[2], sj3 = aj.sigma[3],
+                     sj4 = aj.sigma[4], sj5 = aj.sigma[5];
+        const double vj0 = aj.v[0], vj1 = aj.v[1], vj2 = aj.v[2];
+        const double zj = aj.z, rhoj = aj.rho, inv_rhoj = aj.inv_rho, mj = aj.m, volj = aj.volume;
 
-      // tractions on the plane normal to e (Voigt xx yy zz xy xz yz)
-      const double ti0 = ai.sigma[0] * e0 + ai.sigma[3] * e1 + ai.sigma[4] * e2;
-      const double ti1 = ai.sigma[3] * e0 + ai.sigma[1] * e1 + ai.sigma[5] * e2;
-      const double ti2 = ai.sigma[4] * e0 + ai.sigma[5] * e1 + ai.sigma[2] * e2;
-      const double tj0 = sj0 * e0 + sj3 * e1 + sj4 * e2;
-      const double tj1 = sj3 * e0 + sj1 * e1 + sj5 * e2;
-      const double tj2 = sj4 * e0 + sj5 * e1 + sj2 * e2;
-      const double dv0 = vj0 - ai.v[0], dv1 = vj1 - ai.v[1], dv2 = vj2 - ai.v[2];
+        // tractions on the plane normal to e (Voigt xx yy zz xy xz yz)
+        const double ti0 = ai.sigma[0] * e0 + ai.sigma[3] * e1 + ai.sigma[4] * e2;
+        const double ti1 = ai.sigma[3] * e0 + ai.sigma[1] * e1 + ai.sigma[5] * e2;
+        const double ti2 = ai.sigma[4] * e0 + ai.sigma[5] * e1 + ai.sigma[2] * e2;
+        const double tj0 = sj0 * e0 + sj3 * e1 + sj4 * e2;
+        const double tj1 = sj3 * e0 + sj1 * e1 + sj5 * e2;
+        const double tj2 = sj4 * e0 + sj5 * e1 + sj2 * e2;
+        const double dv0 = vj0 - ai.v[0], dv1 = vj1 - ai.v[1], dv2 = vj2 - ai.v[2];
 
-      const double chi = SENSOR ? (ai.chi > aj.chi ? ai.chi : aj.chi) : fixed_chi;
-      const double xr = SchemeSettings::riemann_weight<S>(chi);
-      const double pi = sch.viscosity<S>(nh[k], r, dv0 * e0 + dv1 * e1 + dv2 * e2,
-                                         ai.z * ai.inv_rho, zj * inv_rhoj, ai.rho, rhoj);
-      const double inv_zsum = 1.0 / (ai.z + zj);
-      const double a_i = ai.inv_rho * ai.inv_rho, a_j = inv_rhoj * inv_rhoj;
-      const double riemann = 2.0 * ai.inv_rho * inv_rhoj;
-      const SchemeSettings::FluxComponent c0 = SchemeSettings::flux_component<S>(
-          xr, a_i, a_j, pi, ai.z, zj, inv_zsum, riemann, ai.v[0], vj0, ti0, tj0, e0);
-      const SchemeSettings::FluxComponent c1 = SchemeSettings::flux_component<S>(
-          xr, a_i, a_j, pi, ai.z, zj, inv_zsum, riemann, ai.v[1], vj1, ti1, tj1, e1);
-      const SchemeSettings::FluxComponent c2 = SchemeSettings::flux_component<S>(
-          xr, a_i, a_j, pi, ai.z, zj, inv_zsum, riemann, ai.v[2], vj2, ti2, tj2, e2);
-      const double w0 = c0.w, w1 = c1.w, w2 = c2.w, T0 = c0.T, T1 = c1.T, T2 = c2.T;
+        const double chi = SENSOR ? (ai.chi > aj.chi ? ai.chi : aj.chi) : fixed_chi;
+        const double xr = SchemeSettings::riemann_weight<S>(chi);
+        const double pi = sch.viscosity<S>(nh[k], r, dv0 * e0 + dv1 * e1 + dv2 * e2,
+                                           ai.z * ai.inv_rho, zj * inv_rhoj, ai.rho, rhoj);
+        const double inv_zsum = 1.0 / (ai.z + zj);
+        const double a_i = ai.inv_rho * ai.inv_rho, a_j = inv_rhoj * inv_rhoj;
+        const double riemann = 2.0 * ai.inv_rho * inv_rhoj;
+        const SchemeSettings::FluxComponent c0 = SchemeSettings::flux_component<S>(
+            xr, a_i, a_j, pi, ai.z, zj, inv_zsum, riemann, ai.v[0], vj0, ti0, tj0, e0);
+        const SchemeSettings::FluxComponent c1 = SchemeSettings::flux_component<S>(
+            xr, a_i, a_j, pi, ai.z, zj, inv_zsum, riemann, ai.v[1], vj1, ti1, tj1, e1);
+        const SchemeSettings::FluxComponent c2 = SchemeSettings::flux_component<S>(
+            xr, a_i, a_j, pi, ai.z, zj, inv_zsum, riemann, ai.v[2], vj2, ti2, tj2, e2);
+        const double w0 = c0.w, w1 = c1.w, w2 = c2.w, T0 = c0.T, T1 = c1.T, T2 = c2.T;
 
-      // the pair equations, i's side (v_i - w, T)
-      const double u0 = ai.v[0] - w0, u1 = ai.v[1] - w1, u2 = ai.v[2] - w2;
-      const double mg = mj * g;
-      const double fm = ai.m * mg;
-      nfx[k] = fm * T0;
-      nfy[k] = fm * T1;
-      nfz[k] = fm * T2;
-      f0 += fm * T0;
-      f1 += fm * T1;
-      f2 += fm * T2;
-      drho += 2.0 * mg * (e0 * u0 + e1 * u1 + e2 * u2);
-      de -= mg * (u0 * T0 + u1 * T1 + u2 * T2);
-      const double lg = 2.0 * volj * g;
-      const double a0 = lg * u0, a1 = lg * u1, a2 = lg * u2;
-      l00 -= a0 * e0;
-      l01 -= a0 * e1;
-      l02 -= a0 * e2;
-      l10 -= a1 * e0;
-      l11 -= a1 * e1;
-      l12 -= a1 * e2;
-      l20 -= a2 * e0;
-      l21 -= a2 * e1;
-      l22 -= a2 * e2;
+        // the pair equations, i's side (v_i - w, T)
+        const double u0 = ai.v[0] - w0, u1 = ai.v[1] - w1, u2 = ai.v[2] - w2;
+        const double mg = mj * g;
+        const double fm = ai.m * mg;
+        nfx[k] = fm * T0;
+        nfy[k] = fm * T1;
+        nfz[k] = fm * T2;
+        lane[F0][l] += fm * T0;
+        lane[F1][l] += fm * T1;
+        lane[F2][l] += fm * T2;
+        lane[DRHO][l] += 2.0 * mg * (e0 * u0 + e1 * u1 + e2 * u2);
+        lane[DE][l] -= mg * (u0 * T0 + u1 * T1 + u2 * T2);
+        const double lg = 2.0 * volj * g;
+        const double a0 = lg * u0, a1 = lg * u1, a2 = lg * u2;
+        lane[L00][l] -= a0 * e0;
+        lane[L01][l] -= a0 * e1;
+        lane[L02][l] -= a0 * e2;
+        lane[L10][l] -= a1 * e0;
+        lane[L11][l] -= a1 * e1;
+        lane[L12][l] -= a1 * e2;
+        lane[L20][l] -= a2 * e0;
+        lane[L21][l] -= a2 * e1;
+        lane[L22][l] -= a2 * e2;
 
-      if (SENSOR) {
-        // HybridSensor::accumulate for i: weight V_j W, differences j - i
-        const double ws = volj * kv.w;
-        const double ds0 = sj0 - ai.sigma[0], ds1 = sj1 - ai.sigma[1], ds2 = sj2 - ai.sigma[2],
-                     ds3 = sj3 - ai.sigma[3], ds4 = sj4 - ai.sigma[4], ds5 = sj5 - ai.sigma[5];
-        sv0 += ws * dv0;
-        sv1 += ws * dv1;
-        sv2 += ws * dv2;
-        ss0 += ws * ds0;
-        ss1 += ws * ds1;
-        ss2 += ws * ds2;
-        ss3 += ws * ds3;
-        ss4 += ws * ds4;
-        ss5 += ws * ds5;
-        sden_v += ws * (std::fabs(dv0) + std::fabs(dv1) + std::fabs(dv2));
-        sden_s += ws *
-            (std::fabs(ds0) + std::fabs(ds1) + std::fabs(ds2) + std::fabs(ds3) + std::fabs(ds4) +
-             std::fabs(ds5));
+        if (SENSOR) {
+          // HybridSensor::accumulate for i: weight V_j W, differences j - i
+          const double ws = volj * kv.w;
+          const double ds0 = sj0 - ai.sigma[0], ds1 = sj1 - ai.sigma[1], ds2 = sj2 - ai.sigma[2],
+                       ds3 = sj3 - ai.sigma[3], ds4 = sj4 - ai.sigma[4], ds5 = sj5 - ai.sigma[5];
+          lane[SV0][l] += ws * dv0;
+          lane[SV1][l] += ws * dv1;
+          lane[SV2][l] += ws * dv2;
+          lane[SS0][l] += ws * ds0;
+          lane[SS1][l] += ws * ds1;
+          lane[SS2][l] += ws * ds2;
+          lane[SS3][l] += ws * ds3;
+          lane[SS4][l] += ws * ds4;
+          lane[SS5][l] += ws * ds5;
+          lane[SDEN_V][l] += ws * (std::fabs(dv0) + std::fabs(dv1) + std::fabs(dv2));
+          lane[SDEN_S][l] += ws *
+              (std::fabs(ds0) + std::fabs(ds1) + std::fabs(ds2) + std::fabs(ds3) + std::fabs(ds4) +
+               std::fabs(ds5));
+        }
       }
     }
-
+    double sum[NSUM];
+    for (int c = 0; c < NSUM; c++) {
+      sum[c] = 0.0;
+      for (int l = 0; l < SIMD_PAD; l++) sum[c] += lane[c][l];
+    }
     double *fi = out.f + 3 * i;
-    fi[0] += f0;
-    fi[1] += f1;
-    fi[2] += f2;
+    for (int d = 0; d < 3; d++) fi[d] += sum[F0 + d];
     double *ri = out.rate + out.rate_stride * i;
-    ri[SPHSolidState::RATE_RHO] += drho;
-    ri[SPHSolidState::RATE_E] += de;
+    ri[SPHSolidState::RATE_RHO] += sum[DRHO];
+    ri[SPHSolidState::RATE_E] += sum[DE];
     double *li = out.vgrad + 9 * i;
-    const double l[9] = {l00, l01, l02, l10, l11, l12, l20, l21, l22};
-    for (int k = 0; k < 9; k++) li[k] += l[k];
+    for (int k = 0; k < 9; k++) li[k] += sum[L00 + k];
     if (SENSOR) {
+      static_assert(SDEN_S - SV0 + 1 == NS, "the sensor's sums, in HybridSensor's order");
       double *si = out.sums + NS * i;
-      const double sum[NS] = {sv0, sv1, sv2, ss0, ss1, ss2, ss3, ss4, ss5, sden_v, sden_s};
-      for (int k = 0; k < NS; k++) si[k] += sum[k];
+      for (int k = 0; k < NS; k++) si[k] += sum[SV0 + k];
     }
     // every pair is seen from both sides: each side tallies half of its virial
     if (tally)
