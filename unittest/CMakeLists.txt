@@ -258,9 +258,11 @@ foreach(bolide_speed 10000 1000)
   set_tests_properties(BolideSoilExample.QuickRz${bolide_speed}
     PROPERTIES TIMEOUT 300 LABELS "python;lammps;example;bolide")
 endforeach()
-# 10 km/s without erosion, to 0.5 ms: the hot expanded soil must not stall the
+# 10 km/s without erosion, to 1 ms: the hot expanded soil must not stall the
 # CFL timestep (run.py DT_FLOOR; the Mie-Gruneisen soil, whose thermal pressure
-# does not fall with the density, collapsed it to 0.06 of its first value)
+# does not fall with the density, collapsed it to 0.06 of its first value), nor
+# hot expanded iron stop the run (the Mie-Gruneisen steel_1006 impactor did, at
+# 0.72 ms; the Tillotson iron of bolide.sphsolid reaches 1 ms)
 add_test(NAME BolideSoilExample.NoErosion10000
          COMMAND ${SPHSOLID_PYTHON} ${CMAKE_SOURCE_DIR}/examples/bolide-soil/run.py
                  --mode noerosion --check --lmp ${SPHSOLID_LMP_EXE}

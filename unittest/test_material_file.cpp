@@ -282,6 +282,64 @@ TEST(MaterialFile, BolideSoilTillotson)
   EXPECT_LT(soil->pressure(0.1 * rho0, e), 0.1 * soil->pressure(rho0, e));
 }
 
+/* the impactor of examples/bolide-soil: the Tillotson iron of Melosh (1989, see that
+   file) with the shear modulus and Johnson-Cook strength of steel_1006.  Its small-strain
+   bulk sound speed is sqrt(A/rho0); its principal Hugoniot lies below the line of the
+   Mie-Gruneisen steel_1006 used before (Us = 4569 + 1.49 up), by 6-11 % over up =
+   0.05-5 km/s; and hot expanded iron loses its pressure with its density (the reason for
+   the change: the Mie-Gruneisen iron kept gamma0 rho0 e at any density) */
+TEST(MaterialFile, BolideIronTillotson)
+{
+  const std::string path = std::string(SPHSOLID_EXAMPLES_DIR) + "/bolide-soil/bolide.sphsolid";
+  ASSERT_TRUE(std::ifstream(path).is_open()) << "cannot open " << path;
+  const MaterialLibrary lib = parse_material_file(file_text(path), path);
+  const auto iron = lib.find("iron_bolide");
+  ASSERT_TRUE(iron);
+  ASSERT_STREQ(iron->eos->name(), "tillotson");
+  EXPECT_TRUE(iron->is_plastic());
+  const double rho0 = iron->rho0;
+  EXPECT_EQ(rho0, 7800.0);
+  const double c0 = std::sqrt(iron->eos->bulk_sound_speed_sq(rho0, 0.0));
+  EXPECT_NEAR(c0, std::sqrt(128.0e9 / 7800.0), 0.1);
+  EXPECT_NEAR(iron->pressure(rho0, 0.0), 0.0, 1.0);
+
+  // the principal Hugoniot, as for the soil above
+  auto shock_speed = [&](double up) {
+    auto residual = [&](double us) {
+      return iron->pressure(rho0 * us / (us - up), 0.5 * up * up) - rho0 * us * up;
+    };
+    double lo = 1.05 * up + c0 * 0.5, hi = 10.0 * (c0 + 2.0 * up);
+    EXPECT_GT(residual(lo), 0.0) << up;
+    EXPECT_LT(residual(hi), 0.0) << up;
+    for (int k = 0; k < 200; ++k) {
+      const double mid = 0.5 * (lo + hi);
+      (residual(mid) > 0.0 ? lo : hi) = mid;
+    }
+    return 0.5 * (lo + hi);
+  };
+  for (double up : {50.0, 300.0, 1000.0, 2000.0, 3000.0, 5000.0}) {
+    const double steel = 4569.0 + 1.49 * up;
+    EXPECT_LT(shock_speed(up), 0.95 * steel) << up;
+    EXPECT_GT(shock_speed(up), 0.88 * steel) << up;
+  }
+
+  // hot (e = 20 MJ/kg, above Ecv = 8.67 MJ/kg) expanded iron: p falls with the density
+  // to the ideal gas a rho e (a = 0.5) by 0.5 rho0
+  const double e = 20.0e6;
+  double previous = iron->pressure(rho0, e);
+  for (double ratio : {0.8, 0.5, 0.2, 0.1, 0.01}) {
+    const double rho = ratio * rho0, p = iron->pressure(rho, e);
+    EXPECT_LT(p, previous) << ratio;
+    EXPECT_GT(p, 0.0) << ratio;
+    if (ratio <= 0.5) { EXPECT_NEAR(p, 0.5 * rho * e, 0.01 * 0.5 * rho * e) << ratio; }
+    EXPECT_TRUE(std::isfinite(iron->eos->bulk_sound_speed_sq(rho, e))) << ratio;
+    previous = p;
+  }
+  // the Mie-Gruneisen steel_1006 at 0.1 rho0 and 20 MJ/kg keeps gamma0 rho0 e = 339 GPa
+  // of thermal pressure; the Tillotson iron has 7.8 GPa
+  EXPECT_LT(iron->pressure(0.1 * rho0, e), 0.03 * 2.17 * rho0 * e);
+}
+
 /* ---------------------------------------------------------------------- */
 /* errors: file name, line number and a telling phrase */
 

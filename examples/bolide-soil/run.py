@@ -8,7 +8,7 @@ picture them.
     python examples/bolide-soil/run.py --mode layered --check   # 1 km/s to 7 ms: into the slab
     python examples/bolide-soil/run.py --mode quick --analyse-only
     python examples/bolide-soil/run.py --mode quick --geometry rz   # axisymmetric (2d cases)
-    python examples/bolide-soil/run.py --mode noerosion --check     # 10 km/s, erode 0, 0.5 ms
+    python examples/bolide-soil/run.py --mode noerosion --check     # 10 km/s, erode 0, 1 ms
 
 A case runs, in this directory,
 
@@ -61,13 +61,16 @@ EXAMPLE_DIR = Path(__file__).resolve().parent
 REPO = EXAMPLE_DIR.parents[1]
 
 C_L_SOIL = 2400.0              # m/s, soil_dry / soil_dry_bolide at rest
-RHO = {1: 7890.0, 2: 1900.0, 3: 2400.0}     # impactor, soil, concrete (in.bolide)
+# impactor material (in.bolide -var impactor) -> its density: the Tillotson iron of
+# bolide.sphsolid, or the Mie-Gruneisen steel_1006 used before (README.md, "Materials")
+RHO_IMPACTOR = {"iron_bolide": 7800.0, "steel_1006": 7890.0}
+RHO = {1: RHO_IMPACTOR["iron_bolide"], 2: 1900.0, 3: 2400.0}  # impactor, soil, concrete
 MASS = 10000.0                 # kg, the impactor
 R_IMP = (3.0 * MASS / (4.0 * np.pi * RHO[1])) ** (1.0 / 3.0)
 MOMENTUM_TOL = 1.0e-8          # relative drift of p_y within a run (measured: see README)
 ENERGY_TOL = 2.0e-3            # relative drift of the total energy within a run (measured
-                               # 0.6-3.6e-5 in the quick, full and rz cases, 4.8e-4 in
-                               # mode noerosion, one run of 239 steps: see README)
+                               # 0.3-3.6e-5 in the quick, full and rz cases, 8.1e-4 in
+                               # mode noerosion, one run of 384 steps: see README)
 DT_FLOOR = 0.5                 # the CFL timestep never falls below this fraction of its
                                # first value (measured >= 0.90; the Mie-Gruneisen soil
                                # without erosion: 0.06, its sound speed diverging)
@@ -88,8 +91,10 @@ MODES = {
     "full": [(2, 10000.0, 0.05, 1.0e-3, 10.0), (2, 1000.0, 0.05, 3.5e-3, 10.0),
              (3, 1000.0, 0.25, 3.5e-3, 9.0), (3, 10000.0, 0.25, 1.0e-3, 9.0)],
     "layered": [(2, 1000.0, 0.1, 7.0e-3, 20.0)],
-    # 10 km/s without erosion (ERODE): hot expanded soil must not stall the run
-    "noerosion": [(2, 10000.0, 0.1, 0.5e-3, 10.0)],
+    # 10 km/s without erosion (ERODE), to 1 ms as the quick case: hot expanded soil must
+    # not stall the run (the Mie-Gruneisen soil did), nor hot expanded iron stop it (the
+    # Mie-Gruneisen steel_1006 impactor did at 0.72 ms, README.md)
+    "noerosion": [(2, 10000.0, 0.1, 1.0e-3, 10.0)],
     # rz against 3d on the same spacing: the full mode's 3d case and its axisymmetric
     # twin, run as `--mode rz3d --geometry rz` and `--mode rz3d --dim 3`
     "rz3d": [(2, 1000.0, 0.25, 3.5e-3, 9.0), (3, 1000.0, 0.25, 3.5e-3, 9.0)],
@@ -114,7 +119,7 @@ def run_case(args, dim, speed, dx, tend, halfwidth, outdir):
     cmd = [args.lmp, "-in", "in.bolide", "-var", "dim", str(dim), "-var", "speed", repr(speed),
            "-var", "dx", repr(dx), "-var", "tend", repr(tend), "-var", "halfwidth",
            repr(halfwidth), "-var", "images", "1" if args.images else "0",
-           "-var", "geometry", args.geometry,
+           "-var", "geometry", args.geometry, "-var", "impactor", args.impactor,
            *(["-var", "erode", repr(ERODE[args.mode])] if args.mode in ERODE else []),
            "-var", "potentials", str(REPO / "potentials"),
            "-var", "out", str(outdir / name), "-log", str(outdir / f"{name}.log"),
@@ -647,6 +652,10 @@ def main():
     ap.add_argument("--geometry", choices=("cartesian", "rz"), default="cartesian",
                     help="rz: the mode's 2d cases as axisymmetric runs (pair_style sph/solid "
                          "geometry rz; the 3d cases are skipped)")
+    ap.add_argument("--impactor", choices=tuple(RHO_IMPACTOR), default="iron_bolide",
+                    help="the impactor's material: the Tillotson iron of bolide.sphsolid "
+                         "(default) or steel_1006, the Mie-Gruneisen steel used before")
+    ap.add_argument("--tend", type=float, help="end time of every case, s (default: the mode's)")
     ap.add_argument("--np", type=int, default=1, help="MPI ranks (default 1)")
     ap.add_argument("--lmp", default=str(REPO / ".venv" / "bin" / "lmp"))
     ap.add_argument("--mpirun", default=str(REPO / ".venv" / "bin" / "mpirun"))
@@ -660,11 +669,16 @@ def main():
                     help="with --check: also the criterion of issue 5 this scene does not meet "
                          "(the Mach cone half-angle at 10 km/s)")
     args = ap.parse_args()
+    global R_IMP
+    RHO[1] = RHO_IMPACTOR[args.impactor]
+    R_IMP = (3.0 * MASS / (4.0 * np.pi * RHO[1])) ** (1.0 / 3.0)
 
     outdir = Path(args.outdir) if args.outdir else EXAMPLE_DIR / "results" / args.mode
     outdir = outdir.resolve()
     outdir.mkdir(parents=True, exist_ok=True)
-    cases = [c for c in MODES[args.mode] if (not args.speed or c[1] in args.speed)
+    cases = [c if args.tend is None else (c[0], c[1], c[2], args.tend, c[4])
+             for c in MODES[args.mode]]
+    cases = [c for c in cases if (not args.speed or c[1] in args.speed)
              and (not args.dim or c[0] in args.dim)
              and (args.geometry != "rz" or c[0] == 2)]
     if not cases:
