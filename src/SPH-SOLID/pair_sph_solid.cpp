@@ -269,11 +269,6 @@ void PairSPHSolid::pair_loop_full_kernel(int iifrom, int iito, const PairSink &o
   }
 }
 
-/* `loop full`: atom i's side of the pair equations (sph_contact.h) for all its
-   neighbours j.  First the neighbours within the cutoff are gathered into nb,
-   then one loop without branches over them, which the compiler vectorises;
-   nothing is written to j.  The pair flux is the same function of the two
-   states whichever atom computes it, so momentum is conserved to round-off. */
 // doubles per SIMD register of the build (the full loop pads its batches to whole registers)
 #if defined(__AVX512F__)
 constexpr int SIMD_PAD = 8;
@@ -281,6 +276,11 @@ constexpr int SIMD_PAD = 8;
 constexpr int SIMD_PAD = 4;
 #endif
 
+/* `loop full`: atom i's side of the pair equations (sph_contact.h) for all its
+   neighbours j.  First the neighbours within the cutoff are gathered into nb,
+   then one loop without branches over them, which the compiler vectorises;
+   nothing is written to j.  The pair flux is the same function of the two
+   states whichever atom computes it, so momentum is conserved to round-off. */
 template <Scheme S, KernelKind K>
 void PairSPHSolid::pair_loop_full(int iifrom, int iito, const PairSink &out, NeighbourBatch &nb)
 {
