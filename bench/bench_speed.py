@@ -467,6 +467,8 @@ def parse_args(argv):
     parser.add_argument("--kernels", nargs="+", choices=("gaussian", "wendland"),
                         default=["gaussian", "wendland"])
     parser.add_argument("--no-machdyn", action="store_true", help="skip MACHDYN (no ratios)")
+    parser.add_argument("--no-half", action="store_true",
+                        help="skip the reference pair loop (hybrid with `loop half`)")
     parser.add_argument("--mpi-size", choices=list(SIZES),
                         help="size of the 1 vs 2 rank comparison (default 1e5; --quick 1e4)")
     parser.add_argument("--ranks", type=int, default=2, help="MPI ranks compared with 1 (2)")
@@ -538,7 +540,7 @@ def main(argv=None):
           f"{', '.join(args.sizes)}, {args.repeats} repeat(s)", flush=True)
 
     configs = [sph_config(s, k) for k in args.kernels for s in args.schemes]
-    if "hybrid" in args.schemes:
+    if "hybrid" in args.schemes and not args.no_half:
         # the reference pair loop, each pair once (pair_style ... loop half)
         configs += [sph_config("hybrid", k, "half") for k in args.kernels]
     if not args.no_machdyn:
