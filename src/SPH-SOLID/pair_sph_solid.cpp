@@ -396,7 +396,9 @@ void PairSPHSolid::pair_loop_full(int iifrom, int iito, const PairSink &out, Nei
         const double sj0 = aj.sigma[0], sj1 = aj.sigma[1], sj2 = aj.sigma[2], sj3 = aj.sigma[3],
                      sj4 = aj.sigma[4], sj5 = aj.sigma[5];
         const double vj0 = aj.v[0], vj1 = aj.v[1], vj2 = aj.v[2];
-        const double zj = aj.z, rhoj = aj.rho, inv_rhoj = aj.inv_rho, mj = aj.m, volj = aj.volume;
+        // V_j = m_j / rho_j as local_state computes it (the same bits): one gather fewer
+        const double zj = aj.z, rhoj = aj.rho, inv_rhoj = aj.inv_rho, mj = aj.m,
+                     volj = mj * inv_rhoj;
 
         // tractions on the plane normal to e (Voigt xx yy zz xy xz yz)
         const double ti0 = ai.sigma[0] * e0 + ai.sigma[3] * e1 + ai.sigma[4] * e2;
