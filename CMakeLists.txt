@@ -105,6 +105,7 @@ list(APPEND SPHSOLID_ARCH_FLAGS -fno-math-errno -fno-trapping-math)
 add_library(sphsolid_physics STATIC
   src/SPH-SOLID/sph_kernel.cpp
   src/SPH-SOLID/sph_contact.cpp
+  src/SPH-SOLID/sph_reconstruct.cpp
   src/SPH-SOLID/sph_material.cpp
   src/SPH-SOLID/sph_material_file.cpp
   src/SPH-SOLID/sph_eos.cpp

@@ -17,6 +17,7 @@ add_executable(test_physics
   test_material_models.cpp
   test_contact.cpp
   test_hybrid_sensor.cpp
+  test_reconstruct.cpp
   test_axisymmetric.cpp)
 target_link_libraries(test_physics PRIVATE sphsolid_physics GTest::gtest_main)
 target_compile_options(test_physics PRIVATE ${SPHSOLID_WARNINGS})

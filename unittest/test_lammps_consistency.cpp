@@ -38,6 +38,15 @@ Config newton_config(const std::string &scheme, int dim, const std::string &mate
   return c;
 }
 
+Config recon_config(const std::string &scheme, int dim, const std::string &limiter,
+                    const std::string &kernel = "gaussian", double hfac = 1.0,
+                    const std::string &extra = "")
+{
+  Config c = newton_config(scheme, dim, "al6061_t6", kernel, hfac);
+  c.pair_extra += " reconstruct " + limiter + extra;
+  return c;
+}
+
 void PrintTo(const NewtonCase &c, std::ostream *os)
 {
   *os << c.name;
@@ -109,7 +118,19 @@ const NewtonCase SCHEME_CASES[] = {
     {"column2d_hybrid", newton_config("hybrid", 2, "al6061_t6")},
     {"column3d_hybrid_gaussian_h1p1", newton_config("hybrid", 3, "al6061_t6", "gaussian", 1.1)},
     {"column3d_hybrid_wendland", newton_config("hybrid", 3, "al6061_t6", "wendland", 1.3)},
-    {"column2d_riemann_cubic", newton_config("riemann", 2, "al6061_t6", "cubic", 1.3)}};
+    {"column2d_riemann_cubic", newton_config("riemann", 2, "al6061_t6", "cubic", 1.3)},
+    {"column3d_hybrid_reconstruct_mc", recon_config("hybrid", 3, "mc")},
+    {"column2d_riemann_reconstruct_superbee", recon_config("riemann", 2, "superbee")},
+    {"column3d_hybridized_reconstruct_minmod_wendland",
+     recon_config("hybridized", 3, "minmod", "wendland", 1.3)}};
+
+/* `reconstruct` with `loop half`: its gradient sums go to the ghosts' owners by reverse
+   communication when newton is on */
+const NewtonCase HALF_LOOP_CASES[] = {
+    {"column3d_hybrid_reconstruct_mc_half", recon_config("hybrid", 3, "mc", "gaussian", 1.0,
+                                                         " loop half")},
+    {"column2d_riemann_reconstruct_superbee_half",
+     recon_config("riemann", 2, "superbee", "gaussian", 1.0, " loop half")}};
 
 std::string case_name(const ::testing::TestParamInfo<NewtonCase> &info)
 {
@@ -118,6 +139,7 @@ std::string case_name(const ::testing::TestParamInfo<NewtonCase> &info)
 
 INSTANTIATE_TEST_SUITE_P(Cases, NewtonOnOff, ::testing::ValuesIn(SCHEME_CASES), case_name);
 INSTANTIATE_TEST_SUITE_P(Cases, LoopFullHalf, ::testing::ValuesIn(SCHEME_CASES), case_name);
+INSTANTIATE_TEST_SUITE_P(HalfLoop, NewtonOnOff, ::testing::ValuesIn(HALF_LOOP_CASES), case_name);
 
 /* ---------------------------------------------------------------------- */
 

@@ -107,6 +107,17 @@ TEST(BadInput, UnknownLoop)
   expect_error(atoms_only(), "pair_style sph/solid 1.0e-3 loop", {"loop", "needs 1 value(s)"});
 }
 
+TEST(BadInput, Reconstruct)
+{
+  expect_error(atoms_only(), "pair_style sph/solid 1.0e-3 reconstruct vanalbada",
+               {"unknown reconstruct limiter", "vanalbada", "minmod, mc or superbee"});
+  expect_error(atoms_only(), "pair_style sph/solid 1.0e-3 reconstruct", {"reconstruct", "needs"});
+  expect_error(atoms_only(), "pair_style sph/solid 1.0e-3 reconstruct mc scheme viscous",
+               {"reconstruct mc", "Riemann part", "scheme viscous"});
+  expect_error(atoms_only(), "pair_style sph/solid 1.0e-3 scheme none reconstruct minmod",
+               {"reconstruct minmod", "scheme none"});
+}
+
 TEST(BadInput, ZeroSmoothingLength)
 {
   expect_error(atoms_only(), "pair_style sph/solid 0.0", {"smoothing length", "> 0"});

@@ -45,7 +45,7 @@ static constexpr int NFORWARD = 10;    // rho, e, s[6], chi, damage
 static constexpr int NREVERSE = 11;    // drho/dt, de/dt, L[9]
 
 // what the next forward / reverse communication carries
-enum { COMM_STATE, COMM_CHI, COMM_RATES, COMM_SENSOR };
+enum { COMM_STATE, COMM_CHI, COMM_RATES, COMM_SENSOR, COMM_GRAD, COMM_GRAD_SUMS };
 
 /* entry jj of the partners of atom i: its neighbours (jj < jnum) and, in geometry rz,
    their mirror images across the axis (jnum <= jj < 2 jnum), then i's own (jj = 2 jnum) */
@@ -61,7 +61,7 @@ PairSPHSolid::PairSPHSolid(LAMMPS *lmp) :
     Pair(lmp), kernel_kind(KernelKind::GAUSSIAN), h_global(0.0), astress_eps(0.0), rz(false),
     htype(nullptr), hpair(nullptr), coupled(nullptr), comm_mode(COMM_STATE), nmax(0),
     pressure(nullptr), soundspeed(nullptr), spacing(nullptr), intact(nullptr), vgrad(nullptr),
-    sums(nullptr), astress(nullptr), threaded(false), loop_full_wanted(true), loop_full(false),
+    sums(nullptr), astress(nullptr), rgrad(nullptr), threaded(false), loop_full_wanted(true), loop_full(false),
     uniform_pairs(false)
 {
   restartinfo = 0;
@@ -88,6 +88,7 @@ PairSPHSolid::~PairSPHSolid()
   memory->destroy(vgrad);
   memory->destroy(sums);
   memory->destroy(astress);
+  memory->destroy(rgrad);
 }
 
 /* ----------------------------------------------------------------------
@@ -117,6 +118,8 @@ void PairSPHSolid::compute(int eflag, int vflag)
     for (int i = 0; i < nall; i++)
       for (int k = 0; k < HybridSensor::NSUMS; k++) sums[i][k] = 0.0;
   }
+  // `reconstruct`: the gradients of the present state, on owned and ghost atoms
+  if (scheme.reconstructs()) gradient_pass(nlocal, nall);
 
   // threads (the /omp style): with `loop full` each writes only its own atoms; with
   // `loop half` each sums into a private buffer, thread 0 into the atom arrays.
@@ -257,14 +260,24 @@ template <Scheme S>
 void PairSPHSolid::pair_loop_full_kernel(int iifrom, int iito, const PairSink &out,
                                          NeighbourBatch &nb)
 {
+  // the reconstruction is compiled only for the schemes with a Riemann part
+  if constexpr (S != Scheme::NONE && S != Scheme::VISCOUS)
+    if (scheme.reconstructs()) return pair_loop_full_kernel_r<S, true>(iifrom, iito, out, nb);
+  pair_loop_full_kernel_r<S, false>(iifrom, iito, out, nb);
+}
+
+template <Scheme S, bool R>
+void PairSPHSolid::pair_loop_full_kernel_r(int iifrom, int iito, const PairSink &out,
+                                           NeighbourBatch &nb)
+{
   switch (kernel.kind()) {
     case KernelKind::GAUSSIAN:
-      return pair_loop_full<S, KernelKind::GAUSSIAN>(iifrom, iito, out, nb);
+      return pair_loop_full<S, KernelKind::GAUSSIAN, R>(iifrom, iito, out, nb);
     case KernelKind::WENDLAND:
-      return pair_loop_full<S, KernelKind::WENDLAND>(iifrom, iito, out, nb);
+      return pair_loop_full<S, KernelKind::WENDLAND, R>(iifrom, iito, out, nb);
     case KernelKind::CUBIC:
     default:
-      return pair_loop_full<S, KernelKind::CUBIC>(iifrom, iito, out, nb);
+      return pair_loop_full<S, KernelKind::CUBIC, R>(iifrom, iito, out, nb);
   }
 }
 
@@ -273,9 +286,13 @@ void PairSPHSolid::pair_loop_full_kernel(int iifrom, int iito, const PairSink &o
    then one loop without branches over them, which the compiler vectorises;
    nothing is written to j.  The pair flux is the same function of the two
    states whichever atom computes it, so momentum is conserved to round-off. */
-template <Scheme S, KernelKind K>
+template <Scheme S, KernelKind K, bool R>
 void PairSPHSolid::pair_loop_full(int iifrom, int iito, const PairSink &out, NeighbourBatch &nb)
 {
+  constexpr int NG = ReconGradient::NSUMS;
+  constexpr int GV = ReconGradient::GRAD_V, GS = ReconGradient::GRAD_S;
+  const double *rg = R ? rgrad[0] : nullptr;
+  const Reconstruction rc = scheme.recon;
   constexpr bool SENSOR = S == Scheme::HYBRID;
   constexpr int NS = HybridSensor::NSUMS;
   double **x = atom->x;
@@ -298,6 +315,10 @@ void PairSPHSolid::pair_loop_full(int iifrom, int iito, const PairSink &out, Nei
     if (!material(itype)) continue;
     const PairAtom ai = pa[i];
     const double xi0 = x[i][0], xi1 = x[i][1], xi2 = x[i][2];
+    // i's gradients (reconstruct): dv_a/dx_b and dsigma_c/dx_b
+    double gi[ReconGradient::NGRAD] = {};
+    if (R)
+      for (int k = 0; k < ReconGradient::NGRAD; k++) gi[k] = rg[NG * i + k];
     const int *coupled_i = coupled[itype];
     const double *cutsq_i = cutsq[itype];
     const double *h_i = hpair[itype];
@@ -377,6 +398,53 @@ void PairSPHSolid::pair_loop_full(int iifrom, int iito, const PairSink &out, Nei
       const double tj2 = sj4 * e0 + sj5 * e1 + sj2 * e2;
       const double dv0 = vj0 - ai.v[0], dv1 = vj1 - ai.v[1], dv2 = vj2 - ai.v[2];
 
+      // the states of the Riemann part: the particles' own, or (reconstruct) extrapolated to
+      // the pair midpoint with each one's gradient, limited against the pair difference
+      double vr_i0 = ai.v[0], vr_i1 = ai.v[1], vr_i2 = ai.v[2], vr_j0 = vj0, vr_j1 = vj1,
+             vr_j2 = vj2;
+      double tr_i0 = ti0, tr_i1 = ti1, tr_i2 = ti2, tr_j0 = tj0, tr_j1 = tj1, tr_j2 = tj2;
+      if (R) {
+        const double *gj = rg + NG * nj[k];
+        const double d0 = ndx[k], d1 = ndy[k], d2 = ndz[k];
+        // predicted changes over d = x_j - x_i: velocity, then stress and traction
+        const double pvi0 = gi[GV + 0] * d0 + gi[GV + 1] * d1 + gi[GV + 2] * d2;
+        const double pvi1 = gi[GV + 3] * d0 + gi[GV + 4] * d1 + gi[GV + 5] * d2;
+        const double pvi2 = gi[GV + 6] * d0 + gi[GV + 7] * d1 + gi[GV + 8] * d2;
+        const double pvj0 = gj[GV + 0] * d0 + gj[GV + 1] * d1 + gj[GV + 2] * d2;
+        const double pvj1 = gj[GV + 3] * d0 + gj[GV + 4] * d1 + gj[GV + 5] * d2;
+        const double pvj2 = gj[GV + 6] * d0 + gj[GV + 7] * d1 + gj[GV + 8] * d2;
+        const double psi0 = gi[GS + 0] * d0 + gi[GS + 1] * d1 + gi[GS + 2] * d2;
+        const double psi1 = gi[GS + 3] * d0 + gi[GS + 4] * d1 + gi[GS + 5] * d2;
+        const double psi2 = gi[GS + 6] * d0 + gi[GS + 7] * d1 + gi[GS + 8] * d2;
+        const double psi3 = gi[GS + 9] * d0 + gi[GS + 10] * d1 + gi[GS + 11] * d2;
+        const double psi4 = gi[GS + 12] * d0 + gi[GS + 13] * d1 + gi[GS + 14] * d2;
+        const double psi5 = gi[GS + 15] * d0 + gi[GS + 16] * d1 + gi[GS + 17] * d2;
+        const double psj0 = gj[GS + 0] * d0 + gj[GS + 1] * d1 + gj[GS + 2] * d2;
+        const double psj1 = gj[GS + 3] * d0 + gj[GS + 4] * d1 + gj[GS + 5] * d2;
+        const double psj2 = gj[GS + 6] * d0 + gj[GS + 7] * d1 + gj[GS + 8] * d2;
+        const double psj3 = gj[GS + 9] * d0 + gj[GS + 10] * d1 + gj[GS + 11] * d2;
+        const double psj4 = gj[GS + 12] * d0 + gj[GS + 13] * d1 + gj[GS + 14] * d2;
+        const double psj5 = gj[GS + 15] * d0 + gj[GS + 16] * d1 + gj[GS + 17] * d2;
+        const double pti0 = psi0 * e0 + psi3 * e1 + psi4 * e2;
+        const double pti1 = psi3 * e0 + psi1 * e1 + psi5 * e2;
+        const double pti2 = psi4 * e0 + psi5 * e1 + psi2 * e2;
+        const double ptj0 = psj0 * e0 + psj3 * e1 + psj4 * e2;
+        const double ptj1 = psj3 * e0 + psj1 * e1 + psj5 * e2;
+        const double ptj2 = psj4 * e0 + psj5 * e1 + psj2 * e2;
+        vr_i0 = rc.left(ai.v[0], vj0, pvi0);
+        vr_i1 = rc.left(ai.v[1], vj1, pvi1);
+        vr_i2 = rc.left(ai.v[2], vj2, pvi2);
+        vr_j0 = rc.right(ai.v[0], vj0, pvj0);
+        vr_j1 = rc.right(ai.v[1], vj1, pvj1);
+        vr_j2 = rc.right(ai.v[2], vj2, pvj2);
+        tr_i0 = rc.left(ti0, tj0, pti0);
+        tr_i1 = rc.left(ti1, tj1, pti1);
+        tr_i2 = rc.left(ti2, tj2, pti2);
+        tr_j0 = rc.right(ti0, tj0, ptj0);
+        tr_j1 = rc.right(ti1, tj1, ptj1);
+        tr_j2 = rc.right(ti2, tj2, ptj2);
+      }
+
       const double chi = SENSOR ? (ai.chi > aj.chi ? ai.chi : aj.chi) : fixed_chi;
       const double xr = SchemeSettings::riemann_weight<S>(chi);
       const double pi = sch.viscosity<S>(nh[k], r, dv0 * e0 + dv1 * e1 + dv2 * e2,
@@ -385,11 +453,14 @@ void PairSPHSolid::pair_loop_full(int iifrom, int iito, const PairSink &out, Nei
       const double a_i = ai.inv_rho * ai.inv_rho, a_j = inv_rhoj * inv_rhoj;
       const double riemann = 2.0 * ai.inv_rho * inv_rhoj;
       const SchemeSettings::FluxComponent c0 = SchemeSettings::flux_component<S>(
-          xr, a_i, a_j, pi, ai.z, zj, inv_zsum, riemann, ai.v[0], vj0, ti0, tj0, e0);
+          xr, a_i, a_j, pi, ai.z, zj, inv_zsum, riemann, ai.v[0], vj0, ti0, tj0, e0, vr_i0, vr_j0,
+          tr_i0, tr_j0);
       const SchemeSettings::FluxComponent c1 = SchemeSettings::flux_component<S>(
-          xr, a_i, a_j, pi, ai.z, zj, inv_zsum, riemann, ai.v[1], vj1, ti1, tj1, e1);
+          xr, a_i, a_j, pi, ai.z, zj, inv_zsum, riemann, ai.v[1], vj1, ti1, tj1, e1, vr_i1, vr_j1,
+          tr_i1, tr_j1);
       const SchemeSettings::FluxComponent c2 = SchemeSettings::flux_component<S>(
-          xr, a_i, a_j, pi, ai.z, zj, inv_zsum, riemann, ai.v[2], vj2, ti2, tj2, e2);
+          xr, a_i, a_j, pi, ai.z, zj, inv_zsum, riemann, ai.v[2], vj2, ti2, tj2, e2, vr_i2, vr_j2,
+          tr_i2, tr_j2);
       const double w0 = c0.w, w1 = c1.w, w2 = c2.w, T0 = c0.T, T1 = c1.T, T2 = c2.T;
 
       // the pair equations, i's side (v_i - w, T)
@@ -478,6 +549,9 @@ template <bool RZ> void PairSPHSolid::pair_loop_geometry(int iifrom, int iito, c
   const int *numneigh = list->numneigh;
   int **firstneigh = list->firstneigh;
   constexpr int NS = HybridSensor::NSUMS;
+  // `reconstruct` is refused with geometry rz (settings), so j is never an image here
+  const bool reconstruct = !RZ && scheme.reconstructs();
+  const Reconstruction rc = scheme.recon;
 
   PairStates ps;
   for (int ii = iifrom; ii < iito; ii++) {
@@ -539,7 +613,23 @@ template <bool RZ> void PairSPHSolid::pair_loop_geometry(int iifrom, int iito, c
       ps.r = r;
       ps.h = h_i[jtype];
 
-      PairFlux flux = sch.flux(ps, sch.pair_chi(ai.chi, aj.chi));
+      PairFlux flux;
+      if (reconstruct && coupling == COUPLED_CONTINUUM) {
+        // the Riemann part between the states extrapolated to the pair midpoint
+        ContactSide ri = ps.i, rj = ps.j;
+        double pvi[3], pti[3], pvj[3], ptj[3];
+        ReconGradient::predicted_changes(rgrad[i], d[0], d[1], d[2], e[0], e[1], e[2], pvi, pti);
+        ReconGradient::predicted_changes(rgrad[j], d[0], d[1], d[2], e[0], e[1], e[2], pvj, ptj);
+        for (int c = 0; c < 3; c++) {
+          ri.v[c] = rc.left(ps.i.v[c], ps.j.v[c], pvi[c]);
+          rj.v[c] = rc.right(ps.i.v[c], ps.j.v[c], pvj[c]);
+          ri.t[c] = rc.left(ps.i.t[c], ps.j.t[c], pti[c]);
+          rj.t[c] = rc.right(ps.i.t[c], ps.j.t[c], ptj[c]);
+        }
+        flux = sch.flux(ps, sch.pair_chi(ai.chi, aj.chi), ri, rj);
+      } else {
+        flux = sch.flux(ps, sch.pair_chi(ai.chi, aj.chi));
+      }
       if (use_astress) {
         // Gray-Monaghan-Swift: f^4 (R_i + R_j), f = W(r) / W(mean spacing)
         const double fr = kv.w / kern.evaluate(0.5 * (spacing[i] + spacing[j]), ks).w;
@@ -790,6 +880,73 @@ void PairSPHSolid::sensor_pass(int nlocal, int nall)
 }
 
 /* ----------------------------------------------------------------------
+   `reconstruct`: the corrected gradients of v and sigma of every owned atom
+   (sph_reconstruct.h) from the present state, then sent to the ghosts.  Only
+   pairs of one continuum count: across a slip contact or a `none` pair the
+   fields are not continuous.
+------------------------------------------------------------------------- */
+
+void PairSPHSolid::gradient_pass(int nlocal, int nall)
+{
+  constexpr int NG = ReconGradient::NSUMS;
+  for (int i = 0; i < nall; i++)
+    for (int k = 0; k < NG; k++) rgrad[i][k] = 0.0;
+
+  double **x = atom->x;
+  const int *type = atom->type;
+  const int newton_pair = force->newton_pair;
+  const int ntypes1 = atom->ntypes + 1;
+  const PairAtom *pa = pair_atoms.data();
+  const int inum = list->inum;
+  const int nthreads = loop_full ? thread_count() : 1;
+  (void) nthreads;
+  // `loop full`: each atom writes only its own sums, so the atoms can be split over threads
+#if defined(_OPENMP)
+#pragma omp parallel for num_threads(nthreads) schedule(static) if (nthreads > 1)
+#endif
+  for (int ii = 0; ii < inum; ii++) {
+    const int i = list->ilist[ii];
+    const int itype = type[i];
+    if (!material(itype)) continue;
+    const int *jlist = list->firstneigh[i];
+    const int jnum = list->numneigh[i];
+    const PairAtom &ai = pa[i];
+    double *si = rgrad[i];
+    for (int jj = 0; jj < jnum; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      const int jtype = type[j];
+      if (coupled[itype][jtype] != COUPLED_CONTINUUM) continue;
+      const double d[3] = {x[j][0] - x[i][0], x[j][1] - x[i][1], x[j][2] - x[i][2]};
+      const double r2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+      if (r2 >= cutsq[itype][jtype]) continue;
+      const double r = std::sqrt(r2);
+      const double e[3] = {d[0] / r, d[1] / r, d[2] / r};
+      const double g = -kernel.evaluate(r, kscale[itype * ntypes1 + jtype]).dwdr;
+      const PairAtom &aj = pa[j];
+      double dv[3], ds[6];
+      for (int c = 0; c < 3; c++) dv[c] = aj.v[c] - ai.v[c];
+      for (int c = 0; c < 6; c++) ds[c] = aj.sigma[c] - ai.sigma[c];
+      ReconGradient::accumulate(si, aj.volume * g, d, e, dv, ds);
+      // j's side (half list): the same differences and e, with i's volume
+      if (!loop_full && (newton_pair || j < nlocal))
+        ReconGradient::accumulate(rgrad[j], ai.volume * g, d, e, dv, ds);
+    }
+  }
+  if (newton_pair && !loop_full) {
+    comm_mode = COMM_GRAD_SUMS;
+    comm->reverse_comm(this, NG);
+  }
+  const int dim = domain->dimension;
+  for (int i = 0; i < nlocal; i++) {
+    double raw[NG];
+    for (int k = 0; k < NG; k++) raw[k] = rgrad[i][k];
+    ReconGradient::finish(raw, dim, rgrad[i]);
+  }
+  comm_mode = COMM_GRAD;
+  comm->forward_comm(this, ReconGradient::NGRAD);
+}
+
+/* ----------------------------------------------------------------------
    private sums of threads 1 .. n-1, grown (never shrunk) to n-1 copies of
    every owned and ghost atom; thread 0 sums into the atom arrays
 ------------------------------------------------------------------------- */
@@ -902,6 +1059,7 @@ void PairSPHSolid::grow_scratch()
   memory->grow(vgrad, nmax, 9, "pair:vgrad");
   if (scheme.uses_sensor()) memory->grow(sums, nmax, HybridSensor::NSUMS, "pair:sums");
   if (astress_eps > 0.0) memory->grow(astress, nmax, 6, "pair:astress");
+  if (scheme.reconstructs()) memory->grow(rgrad, nmax, ReconGradient::NSUMS, "pair:rgrad");
 }
 
 /* ----------------------------------------------------------------------
@@ -979,6 +1137,16 @@ void PairSPHSolid::settings(int narg, char **arg)
                    "x >= 0), this run has dimension {}",
                    domain->dimension);
       iarg += 2;
+    } else if (key == "reconstruct") {
+      need(iarg, 1);
+      Limiter limiter;
+      if (!parse_limiter(arg[iarg + 1], limiter))
+        error->all(FLERR,
+                   "Pair style sph/solid: unknown reconstruct limiter '{}' (expected none, "
+                   "minmod, mc or superbee)",
+                   arg[iarg + 1]);
+      scheme.recon = Reconstruction::of(limiter);
+      iarg += 2;
     } else if (key == "loop") {
       need(iarg, 1);
       const std::string l = arg[iarg + 1];
@@ -990,6 +1158,13 @@ void PairSPHSolid::settings(int narg, char **arg)
       error->all(FLERR, "Pair style sph/solid: unknown keyword '{}'", key);
     }
   }
+  if (scheme.recon.enabled() && !scheme.has_riemann_part())
+    error->all(FLERR,
+               "Pair style sph/solid: reconstruct {} acts on the Riemann part, which scheme {} "
+               "does not have (use riemann, hybridized or hybrid)",
+               limiter_name(scheme.recon.limiter), scheme_name(scheme.scheme));
+  if (scheme.recon.enabled() && rz)
+    error->all(FLERR, "Pair style sph/solid: reconstruct is not available with geometry rz");
   if (chi_given && scheme.scheme != Scheme::HYBRIDIZED && comm->me == 0)
     error->warning(FLERR, "Pair style sph/solid: chi is used only by scheme hybridized");
   if (av_given && scheme.scheme != Scheme::VISCOUS && comm->me == 0)
@@ -1000,7 +1175,18 @@ void PairSPHSolid::settings(int narg, char **arg)
     for (int i = 1; i <= atom->ntypes; i++) htype[i] = h_global;
   // pair_style hybrid takes the communication sizes of its sub-styles right
   // after settings(), before init_style(): they must be right already here
+  set_comm_sizes();
+}
+
+/* the largest forward and reverse communication of the settings */
+void PairSPHSolid::set_comm_sizes()
+{
+  comm_forward = NFORWARD;
   comm_reverse = NREVERSE + (scheme.uses_sensor() ? (int) HybridSensor::NSUMS : 0);
+  if (scheme.reconstructs()) {
+    comm_forward = std::max(comm_forward, (int) ReconGradient::NGRAD);
+    comm_reverse = std::max(comm_reverse, (int) ReconGradient::NSUMS);
+  }
 }
 
 /* ----------------------------------------------------------------------
@@ -1161,7 +1347,7 @@ void PairSPHSolid::init_style()
     check_axisymmetric_positions();
   }
   kernel = SmoothingKernel(kernel_kind, domain->dimension);
-  comm_reverse = NREVERSE + (scheme.uses_sensor() ? (int) HybridSensor::NSUMS : 0);
+  set_comm_sizes();
   // a change of scheme or astress between runs needs arrays grown afresh, and a change
   // of h or kernel the h columns of the neighbour batches filled afresh
   nmax = 0;
@@ -1211,6 +1397,11 @@ int PairSPHSolid::pack_forward_comm(int n, int *list, double *buf, int, int *)
     for (int k = 0; k < n; k++) buf[m++] = state.chi[list[k]];
     return m;
   }
+  if (comm_mode == COMM_GRAD) {
+    for (int k = 0; k < n; k++)
+      for (int c = 0; c < ReconGradient::NGRAD; c++) buf[m++] = rgrad[list[k]][c];
+    return m;
+  }
   for (int k = 0; k < n; k++) {
     const int j = list[k];
     buf[m++] = state.rho[j];
@@ -1229,6 +1420,11 @@ void PairSPHSolid::unpack_forward_comm(int n, int first, double *buf)
     for (int i = first; i < first + n; i++) state.chi[i] = buf[m++];
     return;
   }
+  if (comm_mode == COMM_GRAD) {
+    for (int i = first; i < first + n; i++)
+      for (int c = 0; c < ReconGradient::NGRAD; c++) rgrad[i][c] = buf[m++];
+    return;
+  }
   for (int i = first; i < first + n; i++) {
     state.rho[i] = buf[m++];
     state.e[i] = buf[m++];
@@ -1243,6 +1439,11 @@ void PairSPHSolid::unpack_forward_comm(int n, int first, double *buf)
 int PairSPHSolid::pack_reverse_comm(int n, int first, double *buf)
 {
   int m = 0;
+  if (comm_mode == COMM_GRAD_SUMS) {
+    for (int i = first; i < first + n; i++)
+      for (int c = 0; c < ReconGradient::NSUMS; c++) buf[m++] = rgrad[i][c];
+    return m;
+  }
   const bool rates = comm_mode == COMM_RATES;
   const bool use_sensor = scheme.uses_sensor();
   for (int i = first; i < first + n; i++) {
@@ -1260,6 +1461,11 @@ int PairSPHSolid::pack_reverse_comm(int n, int first, double *buf)
 void PairSPHSolid::unpack_reverse_comm(int n, int *list, double *buf)
 {
   int m = 0;
+  if (comm_mode == COMM_GRAD_SUMS) {
+    for (int k = 0; k < n; k++)
+      for (int c = 0; c < ReconGradient::NSUMS; c++) rgrad[list[k]][c] += buf[m++];
+    return;
+  }
   const bool rates = comm_mode == COMM_RATES;
   const bool use_sensor = scheme.uses_sensor();
   for (int k = 0; k < n; k++) {
@@ -1282,5 +1488,6 @@ double PairSPHSolid::memory_usage()
   bytes += (double) pair_atoms.capacity() * sizeof(PairAtom);
   if (sums) bytes += (double) HybridSensor::NSUMS * nmax * sizeof(double);
   if (astress) bytes += 6.0 * nmax * sizeof(double);
+  if (rgrad) bytes += (double) ReconGradient::NSUMS * nmax * sizeof(double);
   return bytes;
 }

@@ -90,6 +90,9 @@ class PairSPHSolid : public Pair {
   double **vgrad;      // velocity gradient L_ab = dv_a/dx_b, row major
   double **sums;       // discontinuity sensor sums
   double **astress;    // artificial stress R_i, Voigt
+  // `reconstruct`: per atom the raw gradient sums, then the gradients of v and sigma
+  // (ReconGradient, sph_reconstruct.h); owned atoms computed, ghosts communicated
+  double **rgrad;
 
   // where the sums of one thread go (raw arrays, atom index * stride)
   struct PairSink {
@@ -126,8 +129,10 @@ class PairSPHSolid : public Pair {
 
   void pair_loop(int iifrom, int iito, const PairSink &out, NeighbourBatch &nb);
   template <bool RZ> void pair_loop_geometry(int iifrom, int iito, const PairSink &out);
-  template <SPHSolid::Scheme S, SPHSolid::KernelKind K>
+  template <SPHSolid::Scheme S, SPHSolid::KernelKind K, bool R>
   void pair_loop_full(int iifrom, int iito, const PairSink &out, NeighbourBatch &nb);
+  template <SPHSolid::Scheme S, bool R>
+  void pair_loop_full_kernel_r(int iifrom, int iito, const PairSink &out, NeighbourBatch &nb);
   template <SPHSolid::Scheme S>
   void pair_loop_full_kernel(int iifrom, int iito, const PairSink &out, NeighbourBatch &nb);
   static int thread_index();
@@ -136,12 +141,14 @@ class PairSPHSolid : public Pair {
   void reduce_thread_buffers(int nthreads, int nall, const PairSink &direct);
 
   void allocate();
+  void set_comm_sizes();
   void grow_scratch();
   void local_state(int nall);
   void finish_rates(int nlocal);
   void check_axisymmetric_positions();
   double sensor_chi(int i) const;
   void sensor_pass(int nlocal, int nall);
+  void gradient_pass(int nlocal, int nall);
   void read_material(int type, const std::string &file, const std::string &name);
 };
 

@@ -29,6 +29,8 @@
 #ifndef SPHSOLID_CONTACT_H
 #define SPHSOLID_CONTACT_H
 
+#include "sph_reconstruct.h"
+
 #include <Eigen/Core>
 
 #include <string>
@@ -147,8 +149,12 @@ struct SchemeSettings {
   Scheme scheme = Scheme::HYBRID;
   double chi = 0.5;                 // fixed blend of `hybridized`
   double av_a = 1.0, av_b = 2.0;    // Monaghan coefficients of `viscous`
+  Reconstruction recon;             // of the Riemann part's pair states (`reconstruct`)
 
   bool uses_sensor() const { return scheme == Scheme::HYBRID; }
+  // the scheme has a Riemann part for `reconstruct` to act on
+  bool has_riemann_part() const { return scheme != Scheme::NONE && scheme != Scheme::VISCOUS; }
+  bool reconstructs() const { return recon.enabled() && has_riemann_part(); }
 
   // the Riemann fraction of a pair; chi_i, chi_j are the particles' sensor values
   double pair_chi(double chi_i, double chi_j) const
@@ -168,25 +174,34 @@ struct SchemeSettings {
   }
 
   /* (w, T) of the pair for Riemann fraction chi: the part of the scheme that
-     differs between schemes; the caller applies the common pair equations */
+     differs between schemes; the caller applies the common pair equations.
+     ri, rj: the states the Riemann part sees (sph_reconstruct.h: i's and j's
+     states extrapolated to the pair midpoint); by default the particles' own */
   SPHSOLID_ALWAYS_INLINE PairFlux flux(const PairStates &s, double chi) const
+  {
+    return flux(s, chi, s.i, s.j);
+  }
+  SPHSOLID_ALWAYS_INLINE PairFlux flux(const PairStates &s, double chi, const ContactSide &ri,
+                                       const ContactSide &rj) const
   {
     switch (scheme) {
       case Scheme::NONE:
-        return flux_of<Scheme::NONE>(s, chi);
+        return flux_of<Scheme::NONE>(s, chi, ri, rj);
       case Scheme::VISCOUS:
-        return flux_of<Scheme::VISCOUS>(s, chi);
+        return flux_of<Scheme::VISCOUS>(s, chi, ri, rj);
       case Scheme::RIEMANN:
-        return flux_of<Scheme::RIEMANN>(s, chi);
+        return flux_of<Scheme::RIEMANN>(s, chi, ri, rj);
       case Scheme::HYBRIDIZED:
-        return flux_of<Scheme::HYBRIDIZED>(s, chi);
+        return flux_of<Scheme::HYBRIDIZED>(s, chi, ri, rj);
       case Scheme::HYBRID:
       default:
-        return flux_of<Scheme::HYBRID>(s, chi);
+        return flux_of<Scheme::HYBRID>(s, chi, ri, rj);
     }
   }
 
-  template <Scheme S> SPHSOLID_ALWAYS_INLINE PairFlux flux_of(const PairStates &s, double chi) const
+  template <Scheme S>
+  SPHSOLID_ALWAYS_INLINE PairFlux flux_of(const PairStates &s, double chi, const ContactSide &ri,
+                                          const ContactSide &rj) const
   {
     const double x = riemann_weight<S>(chi);
     const double pi =
@@ -197,7 +212,8 @@ struct SchemeSettings {
     PairFlux f;
     for (int k = 0; k < 3; ++k) {
       const FluxComponent c = flux_component<S>(x, a_i, a_j, pi, s.i.z, s.j.z, inv_zsum, riemann,
-                                                s.i.v[k], s.j.v[k], s.i.t[k], s.j.t[k], s.e[k]);
+                                                s.i.v[k], s.j.v[k], s.i.t[k], s.j.t[k], s.e[k],
+                                                ri.v[k], rj.v[k], ri.t[k], rj.t[k]);
       f.w[k] = c.w;
       f.T[k] = c.T;
     }
@@ -233,13 +249,13 @@ struct SchemeSettings {
 
   /* one component of (w, T) from the components of v, t and e: x the Riemann
      weight, a = 1 / rho^2, pi the viscosity, z the impedances, inv_zsum =
-     1 / (z_i + z_j), riemann = 2 / (rho_i rho_j) */
+     1 / (z_i + z_j), riemann = 2 / (rho_i rho_j); vr, tr the states of the
+     Riemann part (reconstructed, or v and t themselves) */
   template <Scheme S>
-  static SPHSOLID_ALWAYS_INLINE FluxComponent flux_component(double x, double a_i, double a_j,
-                                                             double pi, double z_i, double z_j,
-                                                             double inv_zsum, double riemann,
-                                                             double v_i, double v_j, double t_i,
-                                                             double t_j, double e)
+  static SPHSOLID_ALWAYS_INLINE FluxComponent
+  flux_component(double x, double a_i, double a_j, double pi, double z_i, double z_j,
+                 double inv_zsum, double riemann, double v_i, double v_j, double t_i, double t_j,
+                 double e, double vr_i, double vr_j, double tr_i, double tr_j)
   {
     double w = 0.0, T = 0.0;
     if (S != Scheme::RIEMANN) {
@@ -248,10 +264,21 @@ struct SchemeSettings {
       T = plain * (a_i * t_i + a_j * t_j - (S == Scheme::VISCOUS ? pi * e : 0.0));
     }
     if (S != Scheme::NONE && S != Scheme::VISCOUS) {
-      w += x * contact_velocity(z_i, z_j, inv_zsum, v_i, v_j, t_i, t_j);
-      T += x * riemann * contact_traction(z_i, z_j, inv_zsum, v_i, v_j, t_i, t_j);
+      w += x * contact_velocity(z_i, z_j, inv_zsum, vr_i, vr_j, tr_i, tr_j);
+      T += x * riemann * contact_traction(z_i, z_j, inv_zsum, vr_i, vr_j, tr_i, tr_j);
     }
     return {w, T};
+  }
+
+  template <Scheme S>
+  static SPHSOLID_ALWAYS_INLINE FluxComponent flux_component(double x, double a_i, double a_j,
+                                                             double pi, double z_i, double z_j,
+                                                             double inv_zsum, double riemann,
+                                                             double v_i, double v_j, double t_i,
+                                                             double t_j, double e)
+  {
+    return flux_component<S>(x, a_i, a_j, pi, z_i, z_j, inv_zsum, riemann, v_i, v_j, t_i, t_j, e,
+                             v_i, v_j, t_i, t_j);
   }
 };
 

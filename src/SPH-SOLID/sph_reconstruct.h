@@ -1,0 +1,196 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   SPH-SOLID: elastic-plastic SPH for LAMMPS.  GPL-2.0, see LICENSE.
+
+   Limited linear reconstruction of the pair states of the Riemann part
+   (`reconstruct` of pair_style sph/solid): MUSCL-type, in the spirit of
+   Parshikov & Medin's second-order contact SPH and of Inutsuka's Godunov SPH.
+
+   The first-order acoustic Riemann solution between particles i and j
+   dissipates in proportion to the pair differences v_j - v_i and t_j - t_i.
+   Each particle's velocity and traction are instead extrapolated to the pair
+   midpoint with its own gradient,
+
+     q_i+ = q_i + phi(a_i, b) / 2,   q_j- = q_j - phi(a_j, b) / 2,
+
+   with b = q_j - q_i the pair difference and a_k = (x_j - x_i) . grad q_k the
+   change over the pair that particle k's gradient predicts (one component of
+   v or t = sigma e at a time).  In 1d, a_k is a central difference,
+   a = (l + b) / 2, so l = 2 a - b is the difference on the far side of the
+   particle, and phi is a slope limiter of the theta family,
+
+     phi = minmod(theta l, c a, b),  theta in [1, 2], c in {1, 0}
+
+   (c = 0 drops the central term): minmod is theta = 1, c = 1; monotonised
+   central (MC) theta = 2, c = 1; and theta = 2, c = 0 is superbee capped at b.
+   phi is cut at b so that neither side reaches past the arithmetic midpoint:
+   the reconstructed difference q_j- - q_i+ is between 0 and b, has the sign
+   of b, and the Riemann part keeps dissipating (it never sharpens a jump
+   beyond what the pair difference says).  On a linear profile phi = b: both
+   sides meet at the midpoint and the pair does not dissipate (second order);
+   at an extremum or where the slopes disagree phi = 0 (first order).
+   phi(-a, -b) = -phi(a, b), so the pair flux stays symmetric under i <-> j.
+
+   Gradients: grad q_i = (sum_j V_j (q_j - q_i) grad_i W_ij) M_i^-1 with the
+   correction M_i = sum_j V_j (x_j - x_i) (x) grad_i W_ij, exact for a linear
+   field whatever the kernel, h or neighbour count (Bonet & Lok).
+------------------------------------------------------------------------- */
+
+#ifndef SPHSOLID_RECONSTRUCT_H
+#define SPHSOLID_RECONSTRUCT_H
+
+#include <cmath>
+#include <string>
+
+#if defined(__GNUC__)
+#define SPHSOLID_RECON_INLINE inline __attribute__((always_inline))
+#else
+#define SPHSOLID_RECON_INLINE inline
+#endif
+
+namespace SPHSolid {
+
+enum class Limiter { NONE, MINMOD, MC, SUPERBEE };
+
+// parse a limiter keyword; false if unknown
+bool parse_limiter(const std::string &word, Limiter &limiter);
+const char *limiter_name(Limiter limiter);
+
+struct Reconstruction {
+  Limiter limiter = Limiter::NONE;
+  double theta = 1.0;      // weight of the far-side difference
+  double central = 1.0;    // 1: bound by the central slope, 0: not
+  double compress = 1.0;   // 2: full superbee, past the midpoint (anti-diffusive)
+
+  bool enabled() const { return limiter != Limiter::NONE; }
+  static Reconstruction of(Limiter limiter)
+  {
+    Reconstruction r;
+    r.limiter = limiter;
+    r.theta = (limiter == Limiter::MINMOD || limiter == Limiter::NONE) ? 1.0 : 2.0;
+    r.central = limiter == Limiter::SUPERBEE ? 0.0 : 1.0;
+    r.compress = limiter == Limiter::SUPERBEE ? 2.0 : 1.0;
+    return r;
+  }
+
+  /* the limited change phi over the pair of one component: a the change that
+     the particle's gradient predicts over x_j - x_i, b = q_j - q_i.  Branch
+     free (a loop over neighbours vectorises): with s the sign of b, l = 2a - b,
+     phi = s max(0, min(theta l s, c a s + (1 - c) |b|, |b|), min(l s, k |b|)),
+     k = 1 but for the full superbee (k = 2) */
+  static SPHSOLID_RECON_INLINE double limited(double theta, double central, double compress,
+                                              double a, double b)
+  {
+    const double s = b < 0.0 ? -1.0 : 1.0;
+    const double bb = b * s, as = a * s, ls = (2.0 * a - b) * s;
+    double m = theta * ls;
+    const double cap = central * as + (1.0 - central) * bb;
+    m = m < cap ? m : cap;
+    m = m < bb ? m : bb;
+    const double kb = compress * bb;
+    const double m2 = ls < kb ? ls : kb;
+    m = m > m2 ? m : m2;
+    m = m > 0.0 ? m : 0.0;
+    return s * m;
+  }
+
+  /* the reconstructed values of one component at the pair midpoint, for a
+     pair difference b = q_j - q_i: q_i + phi(a_i, b) / 2 and q_j - phi(a_j, b) / 2 */
+  SPHSOLID_RECON_INLINE double left(double q_i, double q_j, double a_i) const
+  {
+    return q_i + 0.5 * limited(theta, central, compress, a_i, q_j - q_i);
+  }
+  SPHSOLID_RECON_INLINE double right(double q_i, double q_j, double a_j) const
+  {
+    return q_j - 0.5 * limited(theta, central, compress, a_j, q_j - q_i);
+  }
+};
+
+/* Per-atom gradients of the reconstruction, Voigt stress: GRAD_V + 3 a + b is
+   dv_a/dx_b, GRAD_S + 3 c + b is dsigma_c/dx_b (c in xx yy zz xy xz yz). */
+struct ReconGradient {
+  enum { GRAD_V = 0, GRAD_S = 9, NGRAD = 27 };
+  // the raw sums of one atom: the 27 above, then M (xx yy zz xy xz yz)
+  enum { M = 27, NSUMS = 33 };
+
+  // add neighbour j (weight wv = V_j g, vector d = x_j - x_i, e = d / r) to the raw sums
+  static void accumulate(double *sums, double wv, const double *d, const double *e,
+                         const double *dv, const double *dsigma)
+  {
+    double we[3];
+    for (int b = 0; b < 3; b++) we[b] = wv * e[b];
+    for (int a = 0; a < 3; a++)
+      for (int b = 0; b < 3; b++) sums[GRAD_V + 3 * a + b] += dv[a] * we[b];
+    for (int c = 0; c < 6; c++)
+      for (int b = 0; b < 3; b++) sums[GRAD_S + 3 * c + b] += dsigma[c] * we[b];
+    sums[M + 0] += d[0] * we[0];
+    sums[M + 1] += d[1] * we[1];
+    sums[M + 2] += d[2] * we[2];
+    sums[M + 3] += d[0] * we[1];
+    sums[M + 4] += d[0] * we[2];
+    sums[M + 5] += d[1] * we[2];
+  }
+
+  /* the corrected gradients (27 values into grad) from the raw sums; dim 2:
+     the z row and column of M are not used and the z derivatives are zero.
+     A singular M (too few or collinear neighbours) gives zero gradients: the
+     pair falls back to first order.  Returns false in that case. */
+  static bool finish(const double *sums, int dim, double *grad)
+  {
+    double m[3][3] = {{sums[M + 0], sums[M + 3], sums[M + 4]},
+                      {sums[M + 3], sums[M + 1], sums[M + 5]},
+                      {sums[M + 4], sums[M + 5], sums[M + 2]}};
+    if (dim == 2) {
+      m[0][2] = m[1][2] = m[2][0] = m[2][1] = 0.0;
+      m[2][2] = 1.0;
+    }
+    const double det = m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) -
+        m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
+        m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
+    const double scale = std::fabs(m[0][0]) + std::fabs(m[1][1]) + std::fabs(m[2][2]);
+    // det of a well-conditioned M is of order (trace / 3)^3; in 2d the z entry is 1
+    const double ref = dim == 2 ? std::pow(0.5 * (scale - 1.0), 2) : std::pow(scale / 3.0, 3);
+    if (!(std::fabs(det) > 1.0e-6 * ref) || !std::isfinite(det)) {
+      for (int k = 0; k < NGRAD; k++) grad[k] = 0.0;
+      return false;
+    }
+    double inv[3][3];
+    const double id = 1.0 / det;
+    inv[0][0] = (m[1][1] * m[2][2] - m[1][2] * m[2][1]) * id;
+    inv[0][1] = (m[0][2] * m[2][1] - m[0][1] * m[2][2]) * id;
+    inv[0][2] = (m[0][1] * m[1][2] - m[0][2] * m[1][1]) * id;
+    inv[1][0] = (m[1][2] * m[2][0] - m[1][0] * m[2][2]) * id;
+    inv[1][1] = (m[0][0] * m[2][2] - m[0][2] * m[2][0]) * id;
+    inv[1][2] = (m[0][2] * m[1][0] - m[0][0] * m[1][2]) * id;
+    inv[2][0] = (m[1][0] * m[2][1] - m[1][1] * m[2][0]) * id;
+    inv[2][1] = (m[0][1] * m[2][0] - m[0][0] * m[2][1]) * id;
+    inv[2][2] = (m[0][0] * m[1][1] - m[0][1] * m[1][0]) * id;
+    // each row r of raw sums: grad_b = sum_c r_c inv[c][b]
+    for (int row = 0; row < 9; row++) {
+      const double *r = sums + 3 * row;
+      for (int b = 0; b < 3; b++)
+        grad[3 * row + b] = r[0] * inv[0][b] + r[1] * inv[1][b] + r[2] * inv[2][b];
+      if (dim == 2) grad[3 * row + 2] = 0.0;
+    }
+    return true;
+  }
+
+  /* the changes over d = x_j - x_i that gradients g predict: of the velocity
+     (dv[3]) and of the traction sigma e (dt[3]), e = d / r */
+  static SPHSOLID_RECON_INLINE void predicted_changes(const double *g, double d0, double d1,
+                                                      double d2, double e0, double e1, double e2,
+                                                      double *dv, double *dt)
+  {
+    for (int a = 0; a < 3; a++)
+      dv[a] = g[GRAD_V + 3 * a] * d0 + g[GRAD_V + 3 * a + 1] * d1 + g[GRAD_V + 3 * a + 2] * d2;
+    double ds[6];
+    for (int c = 0; c < 6; c++)
+      ds[c] = g[GRAD_S + 3 * c] * d0 + g[GRAD_S + 3 * c + 1] * d1 + g[GRAD_S + 3 * c + 2] * d2;
+    dt[0] = ds[0] * e0 + ds[3] * e1 + ds[4] * e2;
+    dt[1] = ds[3] * e0 + ds[1] * e1 + ds[5] * e2;
+    dt[2] = ds[4] * e0 + ds[5] * e1 + ds[2] * e2;
+  }
+};
+
+}    // namespace SPHSolid
+
+#endif

@@ -1,0 +1,223 @@
+/* ----------------------------------------------------------------------
+   SPH-SOLID: elastic-plastic SPH for LAMMPS.  GPL-2.0, see LICENSE.
+
+   Unit tests of the limited reconstruction of the Riemann part's pair
+   states (sph_reconstruct.h) and of the pair flux that uses it.
+------------------------------------------------------------------------- */
+
+#include "sph_contact.h"
+#include "sph_reconstruct.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+using namespace SPHSolid;
+
+namespace {
+
+const Limiter LIMITERS[] = {Limiter::MINMOD, Limiter::MC, Limiter::SUPERBEE};
+
+double phi(Limiter l, double a, double b)
+{
+  const Reconstruction r = Reconstruction::of(l);
+  return Reconstruction::limited(r.theta, r.central, r.compress, a, b);
+}
+
+}    // namespace
+
+TEST(LimiterNames, ParseAndName)
+{
+  for (Limiter l : {Limiter::NONE, Limiter::MINMOD, Limiter::MC, Limiter::SUPERBEE}) {
+    Limiter back = Limiter::NONE;
+    ASSERT_TRUE(parse_limiter(limiter_name(l), back)) << limiter_name(l);
+    EXPECT_EQ(back, l);
+  }
+  Limiter l = Limiter::MC;
+  EXPECT_FALSE(parse_limiter("vanalbada", l));
+  EXPECT_EQ(l, Limiter::MC);
+  EXPECT_FALSE(Reconstruction::of(Limiter::NONE).enabled());
+  EXPECT_TRUE(Reconstruction::of(Limiter::MINMOD).enabled());
+}
+
+// a linear profile: the gradient predicts the pair difference, and both sides meet
+// at the arithmetic midpoint (no dissipation: second order)
+TEST(Limiter, LinearProfileReachesTheMidpoint)
+{
+  for (Limiter l : LIMITERS)
+    for (double b : {-3.0, -1e-3, 2.5, 1e8}) {
+      EXPECT_DOUBLE_EQ(phi(l, b, b), b) << limiter_name(l);
+      const Reconstruction r = Reconstruction::of(l);
+      EXPECT_DOUBLE_EQ(r.left(1.0, 1.0 + b, b), 1.0 + 0.5 * b);
+      EXPECT_DOUBLE_EQ(r.right(1.0, 1.0 + b, b), 1.0 + 0.5 * b);
+    }
+}
+
+// an extremum (the far-side difference l = 2a - b has the other sign) or a
+// gradient against the pair difference: first order, phi = 0
+TEST(Limiter, ExtremaAndDisagreementGiveFirstOrder)
+{
+  for (Limiter l : LIMITERS) {
+    EXPECT_EQ(phi(l, 0.0, 1.0), 0.0) << limiter_name(l);     // l = -1
+    EXPECT_EQ(phi(l, 0.4, 1.0), 0.0) << limiter_name(l);     // l = -0.2
+    EXPECT_EQ(phi(l, -2.0, 1.0), 0.0) << limiter_name(l);    // a against b
+    EXPECT_EQ(phi(l, 1.0, 0.0), 0.0) << limiter_name(l);     // no pair difference
+  }
+}
+
+// the textbook values in terms of r = l / b
+TEST(Limiter, KnownValues)
+{
+  const double b = 2.0;
+  for (double rr : {0.1, 0.3, 0.5, 0.8, 1.0, 1.5, 2.0, 3.0, 10.0}) {
+    const double a = 0.5 * (rr * b + b);    // l = r b
+    EXPECT_NEAR(phi(Limiter::MINMOD, a, b), b * std::min(rr, 1.0), 1e-14) << rr;
+    EXPECT_NEAR(phi(Limiter::MC, a, b), b * std::min({2.0 * rr, 0.5 * (1.0 + rr), 1.0}), 1e-14)
+        << rr;
+    EXPECT_NEAR(phi(Limiter::SUPERBEE, a, b),
+                b * std::max(std::min(2.0 * rr, 1.0), std::min(rr, 2.0)), 1e-14)
+        << rr;
+  }
+}
+
+// odd (the pair flux stays symmetric under i <-> j), bounded, monotone in the
+// pair: minmod and mc never reach past the midpoint, superbee at most to the neighbour
+TEST(Limiter, OddAndBounded)
+{
+  std::mt19937 gen(7);
+  std::uniform_real_distribution<double> u(-5.0, 5.0);
+  for (int n = 0; n < 2000; n++) {
+    const double a = u(gen), b = u(gen);
+    for (Limiter l : LIMITERS) {
+      const double p = phi(l, a, b);
+      EXPECT_EQ(phi(l, -a, -b), -p);
+      EXPECT_GE(p * b, 0.0);
+      const double cap = l == Limiter::SUPERBEE ? 2.0 : 1.0;
+      EXPECT_LE(std::fabs(p), cap * std::fabs(b) * (1 + 1e-15));
+      // the same pair seen from j: j's left state is i's right state
+      const Reconstruction r = Reconstruction::of(l);
+      EXPECT_EQ(r.left(0.3, 0.3 + b, a), r.right(0.3 + b, 0.3, -a));
+    }
+  }
+}
+
+// the corrected gradient is exact for linear fields on an irregular neighbourhood,
+// whatever the (positive) weights
+TEST(ReconGradient, ExactForLinearFields)
+{
+  std::mt19937 gen(11);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int dim : {2, 3}) {
+    double gv[3][3], gs[6][3];
+    for (auto &row : gv)
+      for (double &x : row) x = 100.0 * u(gen);
+    for (auto &row : gs)
+      for (double &x : row) x = 1e11 * u(gen);
+    if (dim == 2) {
+      for (auto &row : gv) row[2] = 0.0;
+      for (auto &row : gs) row[2] = 0.0;
+    }
+    double sums[ReconGradient::NSUMS] = {};
+    for (int n = 0; n < 30; n++) {
+      double d[3] = {1e-3 * u(gen), 1e-3 * u(gen), dim == 3 ? 1e-3 * u(gen) : 0.0};
+      const double r = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+      const double e[3] = {d[0] / r, d[1] / r, d[2] / r};
+      double dv[3], ds[6];
+      for (int a = 0; a < 3; a++) dv[a] = gv[a][0] * d[0] + gv[a][1] * d[1] + gv[a][2] * d[2];
+      for (int c = 0; c < 6; c++) ds[c] = gs[c][0] * d[0] + gs[c][1] * d[1] + gs[c][2] * d[2];
+      ReconGradient::accumulate(sums, 1e6 * (1.5 + u(gen)), d, e, dv, ds);
+    }
+    double grad[ReconGradient::NGRAD];
+    ASSERT_TRUE(ReconGradient::finish(sums, dim, grad));
+    for (int a = 0; a < 3; a++)
+      for (int b = 0; b < 3; b++)
+        EXPECT_NEAR(grad[ReconGradient::GRAD_V + 3 * a + b], gv[a][b], 1e-9 * 100.0);
+    for (int c = 0; c < 6; c++)
+      for (int b = 0; b < 3; b++)
+        EXPECT_NEAR(grad[ReconGradient::GRAD_S + 3 * c + b], gs[c][b], 1e-9 * 1e11);
+
+    // the changes it predicts over a pair: of v and of the traction sigma e
+    const double d[3] = {4e-4, -7e-4, dim == 3 ? 2e-4 : 0.0};
+    const double r = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+    double pv[3], pt[3];
+    ReconGradient::predicted_changes(grad, d[0], d[1], d[2], d[0] / r, d[1] / r, d[2] / r, pv, pt);
+    double ds[6];
+    for (int c = 0; c < 6; c++) ds[c] = gs[c][0] * d[0] + gs[c][1] * d[1] + gs[c][2] * d[2];
+    const double e[3] = {d[0] / r, d[1] / r, d[2] / r};
+    EXPECT_NEAR(pv[0], gv[0][0] * d[0] + gv[0][1] * d[1] + gv[0][2] * d[2], 1e-9);
+    EXPECT_NEAR(pt[1], ds[3] * e[0] + ds[1] * e[1] + ds[5] * e[2], 1e-9 * 1e11 * 1e-3);
+  }
+}
+
+// a single neighbour (M of rank 1): no gradient, the pair falls back to first order
+TEST(ReconGradient, SingularCorrectionGivesZero)
+{
+  double sums[ReconGradient::NSUMS] = {};
+  const double d[3] = {1e-3, 0.0, 0.0}, e[3] = {1.0, 0.0, 0.0}, dv[3] = {1.0, 2.0, 3.0};
+  const double ds[6] = {1e8, 0, 0, 0, 0, 0};
+  ReconGradient::accumulate(sums, 1e6, d, e, dv, ds);
+  double grad[ReconGradient::NGRAD];
+  grad[0] = 42.0;
+  EXPECT_FALSE(ReconGradient::finish(sums, 3, grad));
+  EXPECT_FALSE(ReconGradient::finish(sums, 2, grad));
+  for (double g : grad) EXPECT_EQ(g, 0.0);
+}
+
+// the Riemann part between reconstructed states: on a linear field it is the
+// mean of the two sides (no dissipation); with the states themselves it is the
+// first-order solution; the plain part is not affected
+TEST(ReconstructedFlux, LinearFieldHasNoRiemannDissipation)
+{
+  SchemeSettings set;
+  set.scheme = Scheme::RIEMANN;
+  PairStates p;
+  p.i = {Vector3d(10.0, -3.0, 1.0), Vector3d(-1e8, 2e7, 0.0), 1.7e7};
+  p.j = {Vector3d(12.0, -2.0, 0.0), Vector3d(-3e8, 1e7, 4e6), 1.7e7};
+  p.rho_i = p.rho_j = 2700.0;
+  p.inv_rho_i = p.inv_rho_j = 1.0 / 2700.0;
+  p.c_i = p.c_j = 1.7e7 / 2700.0;
+  p.e = Vector3d(0.0, 0.0, 1.0);
+  p.r = 1e-3;
+  p.h = 1e-3;
+  const Reconstruction rc = Reconstruction::of(Limiter::MC);
+  ContactSide ri = p.i, rj = p.j;
+  for (int c = 0; c < 3; c++) {
+    const double bv = p.j.v[c] - p.i.v[c], bt = p.j.t[c] - p.i.t[c];
+    ri.v[c] = rc.left(p.i.v[c], p.j.v[c], bv);
+    rj.v[c] = rc.right(p.i.v[c], p.j.v[c], bv);
+    ri.t[c] = rc.left(p.i.t[c], p.j.t[c], bt);
+    rj.t[c] = rc.right(p.i.t[c], p.j.t[c], bt);
+  }
+  const PairFlux f = set.flux(p, 1.0, ri, rj);
+  const double riemann = 2.0 / (2700.0 * 2700.0);
+  for (int c = 0; c < 3; c++) {
+    EXPECT_NEAR(f.w[c], 0.5 * (p.i.v[c] + p.j.v[c]), 1e-12);
+    EXPECT_NEAR(f.T[c], riemann * 0.5 * (p.i.t[c] + p.j.t[c]), 1e-12 * riemann * 3e8);
+  }
+  // without reconstruction the first-order solution dissipates: t* differs from the mean
+  const PairFlux g = set.flux(p, 1.0);
+  EXPECT_GT(std::fabs(g.T[0] - f.T[0]), 1e-3 * std::fabs(f.T[0]));
+  EXPECT_EQ(set.flux(p, 1.0, p.i, p.j).T, g.T);
+  // hybrid at chi = 0 is plain SPH whatever the Riemann states
+  set.scheme = Scheme::HYBRID;
+  EXPECT_EQ(set.flux(p, 0.0, ri, rj).T, set.flux(p, 0.0).T);
+}
+
+TEST(ReconstructedFlux, OnlySchemesWithARiemannPart)
+{
+  SchemeSettings set;
+  set.recon = Reconstruction::of(Limiter::MINMOD);
+  for (Scheme s : {Scheme::RIEMANN, Scheme::HYBRIDIZED, Scheme::HYBRID}) {
+    set.scheme = s;
+    EXPECT_TRUE(set.reconstructs());
+  }
+  for (Scheme s : {Scheme::NONE, Scheme::VISCOUS}) {
+    set.scheme = s;
+    EXPECT_FALSE(set.has_riemann_part());
+    EXPECT_FALSE(set.reconstructs());
+  }
+  set.scheme = Scheme::HYBRID;
+  set.recon = Reconstruction();
+  EXPECT_FALSE(set.reconstructs());
+}
