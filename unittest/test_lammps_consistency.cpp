@@ -121,6 +121,8 @@ const NewtonCase SCHEME_CASES[] = {
     {"column2d_riemann_cubic", newton_config("riemann", 2, "al6061_t6", "cubic", 1.3)},
     {"column3d_hybrid_reconstruct_mc", recon_config("hybrid", 3, "mc")},
     {"column2d_riemann_reconstruct_superbee", recon_config("riemann", 2, "superbee")},
+    {"column2d_riemann_reconstruct_superbee_1p25",
+     recon_config("riemann", 2, "superbee compression 1.25")},
     {"column3d_hybridized_reconstruct_minmod_wendland",
      recon_config("hybridized", 3, "minmod", "wendland", 1.3)}};
 

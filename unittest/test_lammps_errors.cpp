@@ -116,6 +116,12 @@ TEST(BadInput, Reconstruct)
                {"reconstruct mc", "Riemann part", "scheme viscous"});
   expect_error(atoms_only(), "pair_style sph/solid 1.0e-3 scheme none reconstruct minmod",
                {"reconstruct minmod", "scheme none"});
+  expect_error(atoms_only(), "pair_style sph/solid 1.0e-3 reconstruct superbee compression 2.5",
+               {"compression", "[1, 2]", "2.5"});
+  expect_error(atoms_only(), "pair_style sph/solid 1.0e-3 reconstruct superbee compression 0.9",
+               {"compression", "[1, 2]"});
+  expect_error(atoms_only(), "pair_style sph/solid 1.0e-3 reconstruct mc compression 1.5",
+               {"compression", "reconstruct superbee", "reconstruct mc"});
 }
 
 TEST(BadInput, ZeroSmoothingLength)

@@ -41,16 +41,23 @@ TEST(LimiterNames, ParseAndName)
   EXPECT_TRUE(Reconstruction::of(Limiter::MINMOD).enabled());
 }
 
-// a linear profile: the gradient predicts the pair difference, and both sides meet
-// at the arithmetic midpoint (no dissipation: second order)
+// a linear profile: the gradient predicts the pair difference, phi = b, and both
+// characteristics meet at the midpoint (no dissipation: second order)
 TEST(Limiter, LinearProfileReachesTheMidpoint)
 {
   for (Limiter l : LIMITERS)
     for (double b : {-3.0, -1e-3, 2.5, 1e8}) {
       EXPECT_DOUBLE_EQ(phi(l, b, b), b) << limiter_name(l);
       const Reconstruction r = Reconstruction::of(l);
-      EXPECT_DOUBLE_EQ(r.left(1.0, 1.0 + b, b), 1.0 + 0.5 * b);
-      EXPECT_DOUBLE_EQ(r.right(1.0, 1.0 + b, b), 1.0 + 0.5 * b);
+      // t = 1e8 + 1e9 x, v = 5 + 2 x over a pair x in [0, 1]
+      const double tl = Reconstruction::traction_left(r.theta, r.central, r.compress, 1e8, 1.1e9,
+                                                      5.0, 7.0, 1.7e7, 1e9, 2.0);
+      const double tr = Reconstruction::traction_right(r.theta, r.central, r.compress, 1e8, 1.1e9,
+                                                       5.0, 7.0, 4.6e7, 1e9, 2.0);
+      // with the particles' own velocities they carry the midpoint characteristics
+      // alpha = t - Z_i v and beta = t + Z_j v (t = 6e8, v = 6 at the midpoint)
+      EXPECT_DOUBLE_EQ(tl - 1.7e7 * 5.0, 6e8 - 1.7e7 * 6.0);
+      EXPECT_DOUBLE_EQ(tr + 4.6e7 * 7.0, 6e8 + 4.6e7 * 6.0);
     }
 }
 
@@ -82,23 +89,31 @@ TEST(Limiter, KnownValues)
 }
 
 // odd (the pair flux stays symmetric under i <-> j), bounded, monotone in the
-// pair: minmod and mc never reach past the midpoint, superbee at most to the neighbour
+// pair: minmod and mc never reach past the midpoint, superbee at most k times
 TEST(Limiter, OddAndBounded)
 {
   std::mt19937 gen(7);
   std::uniform_real_distribution<double> u(-5.0, 5.0);
   for (int n = 0; n < 2000; n++) {
     const double a = u(gen), b = u(gen);
-    for (Limiter l : LIMITERS) {
-      const double p = phi(l, a, b);
-      EXPECT_EQ(phi(l, -a, -b), -p);
-      EXPECT_GE(p * b, 0.0);
-      const double cap = l == Limiter::SUPERBEE ? 2.0 : 1.0;
-      EXPECT_LE(std::fabs(p), cap * std::fabs(b) * (1 + 1e-15));
-      // the same pair seen from j: j's left state is i's right state
-      const Reconstruction r = Reconstruction::of(l);
-      EXPECT_EQ(r.left(0.3, 0.3 + b, a), r.right(0.3 + b, 0.3, -a));
-    }
+    for (Limiter l : LIMITERS)
+      for (double k : {1.0, 1.25, 2.0}) {
+        Reconstruction r = Reconstruction::of(l);
+        if (l == Limiter::SUPERBEE) r.compress = k;
+        const double p = Reconstruction::limited(r.theta, r.central, r.compress, a, b);
+        EXPECT_EQ(Reconstruction::limited(r.theta, r.central, r.compress, -a, -b), -p);
+        EXPECT_GE(p * b, 0.0);
+        EXPECT_LE(std::fabs(p), r.compress * std::fabs(b) * (1 + 1e-15));
+        // the same pair seen from j (e flips: so do the tractions, and the predicted
+        // change of v; that of t = sigma e does not): j's reconstructed traction is the
+        // negative of i's
+        const double ti = 1e8 * u(gen), tj = 1e8 * u(gen), vi = 10 * u(gen), vj = 10 * u(gen);
+        const double z = 1e7 * (3 + u(gen)), pt = 1e8 * u(gen), pv = 10 * u(gen);
+        EXPECT_EQ(Reconstruction::traction_left(r.theta, r.central, r.compress, -tj, -ti, vj, vi, z,
+                                                pt, -pv),
+                  -Reconstruction::traction_right(r.theta, r.central, r.compress, ti, tj, vi, vj, z,
+                                                  pt, pv));
+      }
   }
 }
 
@@ -164,9 +179,9 @@ TEST(ReconGradient, SingularCorrectionGivesZero)
   for (double g : grad) EXPECT_EQ(g, 0.0);
 }
 
-// the Riemann part between reconstructed states: on a linear field it is the
-// mean of the two sides (no dissipation); with the states themselves it is the
-// first-order solution; the plain part is not affected
+// the Riemann part between reconstructed characteristics: on a linear field it
+// is the mean of the two sides (no dissipation), whatever the impedances; with the
+// states themselves it is the first-order solution; the plain part is not affected
 TEST(ReconstructedFlux, LinearFieldHasNoRiemannDissipation)
 {
   SchemeSettings set;
@@ -180,28 +195,32 @@ TEST(ReconstructedFlux, LinearFieldHasNoRiemannDissipation)
   p.e = Vector3d(0.0, 0.0, 1.0);
   p.r = 1e-3;
   p.h = 1e-3;
-  const Reconstruction rc = Reconstruction::of(Limiter::MC);
-  ContactSide ri = p.i, rj = p.j;
-  for (int c = 0; c < 3; c++) {
-    const double bv = p.j.v[c] - p.i.v[c], bt = p.j.t[c] - p.i.t[c];
-    ri.v[c] = rc.left(p.i.v[c], p.j.v[c], bv);
-    rj.v[c] = rc.right(p.i.v[c], p.j.v[c], bv);
-    ri.t[c] = rc.left(p.i.t[c], p.j.t[c], bt);
-    rj.t[c] = rc.right(p.i.t[c], p.j.t[c], bt);
+  p.j.z = 4.6e7;    // unequal impedances: the characteristics, not v and t, are limited
+  p.c_j = 4.6e7 / 2700.0;
+  for (Limiter l : LIMITERS) {
+    const Reconstruction rc = Reconstruction::of(l);
+    ContactSide ri = p.i, rj = p.j;
+    for (int c = 0; c < 3; c++) {
+      const double bv = p.j.v[c] - p.i.v[c], bt = p.j.t[c] - p.i.t[c];
+      ri.t[c] = Reconstruction::traction_left(rc.theta, rc.central, rc.compress, p.i.t[c], p.j.t[c],
+                                              p.i.v[c], p.j.v[c], p.i.z, bt, bv);
+      rj.t[c] = Reconstruction::traction_right(rc.theta, rc.central, rc.compress, p.i.t[c],
+                                               p.j.t[c], p.i.v[c], p.j.v[c], p.j.z, bt, bv);
+    }
+    const PairFlux f = set.flux(p, 1.0, ri, rj);
+    const double riemann = 2.0 / (2700.0 * 2700.0);
+    for (int c = 0; c < 3; c++) {
+      EXPECT_NEAR(f.w[c], 0.5 * (p.i.v[c] + p.j.v[c]), 1e-12) << limiter_name(l);
+      EXPECT_NEAR(f.T[c], riemann * 0.5 * (p.i.t[c] + p.j.t[c]), 1e-12 * riemann * 3e8);
+    }
+    // without reconstruction the first-order solution dissipates: t* differs from the mean
+    const PairFlux g = set.flux(p, 1.0);
+    EXPECT_GT(std::fabs(g.T[0] - f.T[0]), 1e-3 * std::fabs(f.T[0]));
+    EXPECT_EQ(set.flux(p, 1.0, p.i, p.j).T, g.T);
+    // hybrid at chi = 0 is plain SPH whatever the Riemann states
+    SchemeSettings hyb;
+    EXPECT_EQ(hyb.flux(p, 0.0, ri, rj).T, hyb.flux(p, 0.0).T);
   }
-  const PairFlux f = set.flux(p, 1.0, ri, rj);
-  const double riemann = 2.0 / (2700.0 * 2700.0);
-  for (int c = 0; c < 3; c++) {
-    EXPECT_NEAR(f.w[c], 0.5 * (p.i.v[c] + p.j.v[c]), 1e-12);
-    EXPECT_NEAR(f.T[c], riemann * 0.5 * (p.i.t[c] + p.j.t[c]), 1e-12 * riemann * 3e8);
-  }
-  // without reconstruction the first-order solution dissipates: t* differs from the mean
-  const PairFlux g = set.flux(p, 1.0);
-  EXPECT_GT(std::fabs(g.T[0] - f.T[0]), 1e-3 * std::fabs(f.T[0]));
-  EXPECT_EQ(set.flux(p, 1.0, p.i, p.j).T, g.T);
-  // hybrid at chi = 0 is plain SPH whatever the Riemann states
-  set.scheme = Scheme::HYBRID;
-  EXPECT_EQ(set.flux(p, 0.0, ri, rj).T, set.flux(p, 0.0).T);
 }
 
 TEST(ReconstructedFlux, OnlySchemesWithARiemannPart)

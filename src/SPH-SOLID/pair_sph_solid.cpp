@@ -292,7 +292,8 @@ void PairSPHSolid::pair_loop_full(int iifrom, int iito, const PairSink &out, Nei
   constexpr int NG = ReconGradient::NSUMS;
   constexpr int GV = ReconGradient::GRAD_V, GS = ReconGradient::GRAD_S;
   const double *rg = R ? rgrad[0] : nullptr;
-  const Reconstruction rc = scheme.recon;
+  const double rth = scheme.recon.theta, rce = scheme.recon.central,
+               rco = scheme.recon.compress;
   constexpr bool SENSOR = S == Scheme::HYBRID;
   constexpr int NS = HybridSensor::NSUMS;
   double **x = atom->x;
@@ -398,10 +399,10 @@ void PairSPHSolid::pair_loop_full(int iifrom, int iito, const PairSink &out, Nei
       const double tj2 = sj4 * e0 + sj5 * e1 + sj2 * e2;
       const double dv0 = vj0 - ai.v[0], dv1 = vj1 - ai.v[1], dv2 = vj2 - ai.v[2];
 
-      // the states of the Riemann part: the particles' own, or (reconstruct) extrapolated to
-      // the pair midpoint with each one's gradient, limited against the pair difference
-      double vr_i0 = ai.v[0], vr_i1 = ai.v[1], vr_i2 = ai.v[2], vr_j0 = vj0, vr_j1 = vj1,
-             vr_j2 = vj2;
+      // the states of the Riemann part: the particles' own, or (reconstruct) the
+      // characteristics t - Z_i v of i and t + Z_j v of j extrapolated to the pair midpoint
+      // with each one's gradient, limited against the pair difference (as tractions that
+      // give them with the particles' own velocities)
       double tr_i0 = ti0, tr_i1 = ti1, tr_i2 = ti2, tr_j0 = tj0, tr_j1 = tj1, tr_j2 = tj2;
       if (R) {
         const double *gj = rg + NG * nj[k];
@@ -431,18 +432,18 @@ void PairSPHSolid::pair_loop_full(int iifrom, int iito, const PairSink &out, Nei
         const double ptj0 = psj0 * e0 + psj3 * e1 + psj4 * e2;
         const double ptj1 = psj3 * e0 + psj1 * e1 + psj5 * e2;
         const double ptj2 = psj4 * e0 + psj5 * e1 + psj2 * e2;
-        vr_i0 = rc.left(ai.v[0], vj0, pvi0);
-        vr_i1 = rc.left(ai.v[1], vj1, pvi1);
-        vr_i2 = rc.left(ai.v[2], vj2, pvi2);
-        vr_j0 = rc.right(ai.v[0], vj0, pvj0);
-        vr_j1 = rc.right(ai.v[1], vj1, pvj1);
-        vr_j2 = rc.right(ai.v[2], vj2, pvj2);
-        tr_i0 = rc.left(ti0, tj0, pti0);
-        tr_i1 = rc.left(ti1, tj1, pti1);
-        tr_i2 = rc.left(ti2, tj2, pti2);
-        tr_j0 = rc.right(ti0, tj0, ptj0);
-        tr_j1 = rc.right(ti1, tj1, ptj1);
-        tr_j2 = rc.right(ti2, tj2, ptj2);
+        tr_i0 = Reconstruction::traction_left(rth, rce, rco, ti0, tj0, ai.v[0], vj0, ai.z,
+                                               pti0, pvi0);
+        tr_i1 = Reconstruction::traction_left(rth, rce, rco, ti1, tj1, ai.v[1], vj1, ai.z,
+                                               pti1, pvi1);
+        tr_i2 = Reconstruction::traction_left(rth, rce, rco, ti2, tj2, ai.v[2], vj2, ai.z,
+                                               pti2, pvi2);
+        tr_j0 = Reconstruction::traction_right(rth, rce, rco, ti0, tj0, ai.v[0], vj0, zj,
+                                                ptj0, pvj0);
+        tr_j1 = Reconstruction::traction_right(rth, rce, rco, ti1, tj1, ai.v[1], vj1, zj,
+                                                ptj1, pvj1);
+        tr_j2 = Reconstruction::traction_right(rth, rce, rco, ti2, tj2, ai.v[2], vj2, zj,
+                                                ptj2, pvj2);
       }
 
       const double chi = SENSOR ? (ai.chi > aj.chi ? ai.chi : aj.chi) : fixed_chi;
@@ -453,13 +454,13 @@ void PairSPHSolid::pair_loop_full(int iifrom, int iito, const PairSink &out, Nei
       const double a_i = ai.inv_rho * ai.inv_rho, a_j = inv_rhoj * inv_rhoj;
       const double riemann = 2.0 * ai.inv_rho * inv_rhoj;
       const SchemeSettings::FluxComponent c0 = SchemeSettings::flux_component<S>(
-          xr, a_i, a_j, pi, ai.z, zj, inv_zsum, riemann, ai.v[0], vj0, ti0, tj0, e0, vr_i0, vr_j0,
+          xr, a_i, a_j, pi, ai.z, zj, inv_zsum, riemann, ai.v[0], vj0, ti0, tj0, e0, ai.v[0], vj0,
           tr_i0, tr_j0);
       const SchemeSettings::FluxComponent c1 = SchemeSettings::flux_component<S>(
-          xr, a_i, a_j, pi, ai.z, zj, inv_zsum, riemann, ai.v[1], vj1, ti1, tj1, e1, vr_i1, vr_j1,
+          xr, a_i, a_j, pi, ai.z, zj, inv_zsum, riemann, ai.v[1], vj1, ti1, tj1, e1, ai.v[1], vj1,
           tr_i1, tr_j1);
       const SchemeSettings::FluxComponent c2 = SchemeSettings::flux_component<S>(
-          xr, a_i, a_j, pi, ai.z, zj, inv_zsum, riemann, ai.v[2], vj2, ti2, tj2, e2, vr_i2, vr_j2,
+          xr, a_i, a_j, pi, ai.z, zj, inv_zsum, riemann, ai.v[2], vj2, ti2, tj2, e2, ai.v[2], vj2,
           tr_i2, tr_j2);
       const double w0 = c0.w, w1 = c1.w, w2 = c2.w, T0 = c0.T, T1 = c1.T, T2 = c2.T;
 
@@ -621,10 +622,12 @@ template <bool RZ> void PairSPHSolid::pair_loop_geometry(int iifrom, int iito, c
         ReconGradient::predicted_changes(rgrad[i], d[0], d[1], d[2], e[0], e[1], e[2], pvi, pti);
         ReconGradient::predicted_changes(rgrad[j], d[0], d[1], d[2], e[0], e[1], e[2], pvj, ptj);
         for (int c = 0; c < 3; c++) {
-          ri.v[c] = rc.left(ps.i.v[c], ps.j.v[c], pvi[c]);
-          rj.v[c] = rc.right(ps.i.v[c], ps.j.v[c], pvj[c]);
-          ri.t[c] = rc.left(ps.i.t[c], ps.j.t[c], pti[c]);
-          rj.t[c] = rc.right(ps.i.t[c], ps.j.t[c], ptj[c]);
+          ri.t[c] = Reconstruction::traction_left(rc.theta, rc.central, rc.compress, ps.i.t[c],
+                                                  ps.j.t[c], ps.i.v[c], ps.j.v[c], ps.i.z, pti[c],
+                                     pvi[c]);
+          rj.t[c] = Reconstruction::traction_right(rc.theta, rc.central, rc.compress, ps.i.t[c],
+                                                   ps.j.t[c], ps.i.v[c], ps.j.v[c], ps.j.z, ptj[c],
+                                      pvj[c]);
         }
         flux = sch.flux(ps, sch.pair_chi(ai.chi, aj.chi), ri, rj);
       } else {
@@ -1079,6 +1082,7 @@ void PairSPHSolid::settings(int narg, char **arg)
   rz = false;
   loop_full_wanted = true;
   bool chi_given = false, av_given = false;
+  double compression = -1.0;    // of reconstruct superbee; < 0: not given
 
   auto need = [&](int iarg, int n) {
     if (iarg + n >= narg)
@@ -1147,6 +1151,13 @@ void PairSPHSolid::settings(int narg, char **arg)
                    arg[iarg + 1]);
       scheme.recon = Reconstruction::of(limiter);
       iarg += 2;
+    } else if (key == "compression") {
+      need(iarg, 1);
+      compression = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (!(compression >= 1.0 && compression <= 2.0))
+        error->all(FLERR, "Pair style sph/solid: compression must be in [1, 2], got {}",
+                   arg[iarg + 1]);
+      iarg += 2;
     } else if (key == "loop") {
       need(iarg, 1);
       const std::string l = arg[iarg + 1];
@@ -1163,6 +1174,14 @@ void PairSPHSolid::settings(int narg, char **arg)
                "Pair style sph/solid: reconstruct {} acts on the Riemann part, which scheme {} "
                "does not have (use riemann, hybridized or hybrid)",
                limiter_name(scheme.recon.limiter), scheme_name(scheme.scheme));
+  if (compression > 0.0) {
+    if (scheme.recon.limiter != Limiter::SUPERBEE)
+      error->all(FLERR,
+                 "Pair style sph/solid: compression is a parameter of reconstruct superbee, "
+                 "this pair style has reconstruct {}",
+                 limiter_name(scheme.recon.limiter));
+    scheme.recon.compress = compression;
+  }
   if (scheme.recon.enabled() && rz)
     error->all(FLERR, "Pair style sph/solid: reconstruct is not available with geometry rz");
   if (chi_given && scheme.scheme != Scheme::HYBRIDIZED && comm->me == 0)

@@ -211,9 +211,9 @@ struct SchemeSettings {
     const double riemann = 2.0 * s.inv_rho_i * s.inv_rho_j;
     PairFlux f;
     for (int k = 0; k < 3; ++k) {
-      const FluxComponent c = flux_component<S>(x, a_i, a_j, pi, s.i.z, s.j.z, inv_zsum, riemann,
-                                                s.i.v[k], s.j.v[k], s.i.t[k], s.j.t[k], s.e[k],
-                                                ri.v[k], rj.v[k], ri.t[k], rj.t[k]);
+      const FluxComponent c =
+          flux_component<S>(x, a_i, a_j, pi, s.i.z, s.j.z, inv_zsum, riemann, s.i.v[k], s.j.v[k],
+                            s.i.t[k], s.j.t[k], s.e[k], ri.v[k], rj.v[k], ri.t[k], rj.t[k]);
       f.w[k] = c.w;
       f.T[k] = c.T;
     }
@@ -252,10 +252,12 @@ struct SchemeSettings {
      1 / (z_i + z_j), riemann = 2 / (rho_i rho_j); vr, tr the states of the
      Riemann part (reconstructed, or v and t themselves) */
   template <Scheme S>
-  static SPHSOLID_ALWAYS_INLINE FluxComponent
-  flux_component(double x, double a_i, double a_j, double pi, double z_i, double z_j,
-                 double inv_zsum, double riemann, double v_i, double v_j, double t_i, double t_j,
-                 double e, double vr_i, double vr_j, double tr_i, double tr_j)
+  static SPHSOLID_ALWAYS_INLINE FluxComponent flux_component(double x, double a_i, double a_j,
+                                                             double pi, double z_i, double z_j,
+                                                             double inv_zsum, double riemann,
+                                                             double v_i, double v_j, double t_i,
+                                                             double t_j, double e, double vr_i,
+                                                             double vr_j, double tr_i, double tr_j)
   {
     double w = 0.0, T = 0.0;
     if (S != Scheme::RIEMANN) {

@@ -7,28 +7,30 @@
 
    The first-order acoustic Riemann solution between particles i and j
    dissipates in proportion to the pair differences v_j - v_i and t_j - t_i.
-   Each particle's velocity and traction are instead extrapolated to the pair
-   midpoint with its own gradient,
+   It depends on i only through the characteristic alpha = t - Z_i v and on j
+   only through beta = t + Z_j v (t = sigma e the traction); each is
+   extrapolated to the pair midpoint with its own particle's gradient,
 
-     q_i+ = q_i + phi(a_i, b) / 2,   q_j- = q_j - phi(a_j, b) / 2,
+     alpha_i+ = alpha_i + phi(a_i, b_alpha) / 2,   beta_j- = beta_j - phi(a_j, b_beta) / 2,
 
-   with b = q_j - q_i the pair difference and a_k = (x_j - x_i) . grad q_k the
-   change over the pair that particle k's gradient predicts (one component of
-   v or t = sigma e at a time).  In 1d, a_k is a central difference,
-   a = (l + b) / 2, so l = 2 a - b is the difference on the far side of the
-   particle, and phi is a slope limiter of the theta family,
+   with b the pair difference of the characteristic and a_k = (x_j - x_i) . grad
+   of it at particle k: the change over the pair that k's gradient predicts (one
+   component at a time).  Limiting characteristics rather than v and t keeps a
+   simple wave, which changes only one of them, from feeding the other.  In 1d,
+   a_k is a central difference, a = (l + b) / 2, so l = 2 a - b is the
+   difference on the far side of the particle, and with r = l / b
 
-     phi = minmod(theta l, c a, b),  theta in [1, 2], c in {1, 0}
+     phi / b = max(0, min(theta r, c (1 + r) / 2 + (1 - c) 1, 1), min(r, k))
 
-   (c = 0 drops the central term): minmod is theta = 1, c = 1; monotonised
-   central (MC) theta = 2, c = 1; and theta = 2, c = 0 is superbee capped at b.
-   phi is cut at b so that neither side reaches past the arithmetic midpoint:
-   the reconstructed difference q_j- - q_i+ is between 0 and b, has the sign
-   of b, and the Riemann part keeps dissipating (it never sharpens a jump
-   beyond what the pair difference says).  On a linear profile phi = b: both
-   sides meet at the midpoint and the pair does not dissipate (second order);
-   at an extremum or where the slopes disagree phi = 0 (first order).
-   phi(-a, -b) = -phi(a, b), so the pair flux stays symmetric under i <-> j.
+   minmod: theta = 1, c = 1, k = 1; monotonised central (MC): theta = 2, c = 1,
+   k = 1; superbee: theta = 2, c = 0, k = k_c in [1, 2] (2 is Roe's superbee).
+   With k = 1 phi <= b, neither side reaches past the arithmetic midpoint and
+   the Riemann part keeps dissipating; k > 1 lets it reach past the midpoint
+   (up to the neighbour's value at k = 2), locally anti-diffusive: it is what
+   keeps a linear wave's front steep.  On a linear profile phi = b: both sides
+   meet at the midpoint and the pair does not dissipate (second order); at an
+   extremum phi = 0 (first order).  phi(-a, -b) = -phi(a, b), so the pair flux
+   stays symmetric under i <-> j.
 
    Gradients: grad q_i = (sum_j V_j (q_j - q_i) grad_i W_ij) M_i^-1 with the
    correction M_i = sum_j V_j (x_j - x_i) (x) grad_i W_ij, exact for a linear
@@ -57,9 +59,9 @@ const char *limiter_name(Limiter limiter);
 
 struct Reconstruction {
   Limiter limiter = Limiter::NONE;
-  double theta = 1.0;      // weight of the far-side difference
-  double central = 1.0;    // 1: bound by the central slope, 0: not
-  double compress = 1.0;   // 2: full superbee, past the midpoint (anti-diffusive)
+  double theta = 1.0;       // weight of the far-side difference
+  double central = 1.0;     // 1: bound by the central slope, 0: not
+  double compress = 1.0;    // k: how far past the midpoint (1: not; 2: Roe's superbee)
 
   bool enabled() const { return limiter != Limiter::NONE; }
   static Reconstruction of(Limiter limiter)
@@ -95,13 +97,27 @@ struct Reconstruction {
 
   /* the reconstructed values of one component at the pair midpoint, for a
      pair difference b = q_j - q_i: q_i + phi(a_i, b) / 2 and q_j - phi(a_j, b) / 2 */
-  SPHSOLID_RECON_INLINE double left(double q_i, double q_j, double a_i) const
+  /* The acoustic Riemann solution depends on i only through the characteristic
+     alpha_i = t_i - Z_i v_i and on j only through beta_j = t_j + Z_j v_j (the
+     waves that reach the contact), so these are what is reconstructed: alpha
+     with i's gradient, beta with j's, each limited against its own pair
+     difference (alpha_j - alpha_i with Z_i, beta_j - beta_i with Z_j).  Given
+     back as the tractions that, with the particles' own velocities, carry the
+     reconstructed alpha_i and beta_j.  pt, pv: the changes of t and v over
+     x_j - x_i that the particle's gradient predicts. */
+  static SPHSOLID_RECON_INLINE double traction_left(double theta, double central, double compress,
+                                                    double t_i, double t_j, double v_i, double v_j,
+                                                    double z_i, double pt_i, double pv_i)
   {
-    return q_i + 0.5 * limited(theta, central, compress, a_i, q_j - q_i);
+    return t_i +
+        0.5 * limited(theta, central, compress, pt_i - z_i * pv_i, (t_j - t_i) - z_i * (v_j - v_i));
   }
-  SPHSOLID_RECON_INLINE double right(double q_i, double q_j, double a_j) const
+  static SPHSOLID_RECON_INLINE double traction_right(double theta, double central, double compress,
+                                                     double t_i, double t_j, double v_i, double v_j,
+                                                     double z_j, double pt_j, double pv_j)
   {
-    return q_j - 0.5 * limited(theta, central, compress, a_j, q_j - q_i);
+    return t_j -
+        0.5 * limited(theta, central, compress, pt_j + z_j * pv_j, (t_j - t_i) + z_j * (v_j - v_i));
   }
 };
 
