@@ -108,6 +108,23 @@ TEST(BadInput, UnknownLoop)
   expect_error(atoms_only(), "pair_style sph/solid 1.0e-3 loop", {"loop", "needs 1 value(s)"});
 }
 
+TEST(BadInput, Reconstruct)
+{
+  expect_error(atoms_only(), "pair_style sph/solid 1.0e-3 reconstruct vanalbada",
+               {"unknown reconstruct limiter", "vanalbada", "minmod, mc or superbee"});
+  expect_error(atoms_only(), "pair_style sph/solid 1.0e-3 reconstruct", {"reconstruct", "needs"});
+  expect_error(atoms_only(), "pair_style sph/solid 1.0e-3 reconstruct mc scheme viscous",
+               {"reconstruct mc", "Riemann part", "scheme viscous"});
+  expect_error(atoms_only(), "pair_style sph/solid 1.0e-3 scheme none reconstruct minmod",
+               {"reconstruct minmod", "scheme none"});
+  expect_error(atoms_only(), "pair_style sph/solid 1.0e-3 reconstruct superbee compression 2.5",
+               {"compression", "[1, 2]", "2.5"});
+  expect_error(atoms_only(), "pair_style sph/solid 1.0e-3 reconstruct superbee compression 0.9",
+               {"compression", "[1, 2]"});
+  expect_error(atoms_only(), "pair_style sph/solid 1.0e-3 reconstruct mc compression 1.5",
+               {"compression", "reconstruct superbee", "reconstruct mc"});
+}
+
 TEST(BadInput, ZeroSmoothingLength)
 {
   expect_error(atoms_only(), "pair_style sph/solid 0.0", {"smoothing length", "> 0"});
