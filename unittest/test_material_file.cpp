@@ -38,8 +38,7 @@ void expect_error(const std::string &text, int line, const std::string &phrase)
     const std::string what = e.what();
     const std::string where = std::string(FILENAME) + ":" + std::to_string(line) + ": ";
     EXPECT_EQ(what.rfind(where, 0), 0u) << "expected '" << where << "' at the start of: " << what;
-    EXPECT_NE(what.find(phrase), std::string::npos)
-        << "expected '" << phrase << "' in: " << what;
+    EXPECT_NE(what.find(phrase), std::string::npos) << "expected '" << phrase << "' in: " << what;
     EXPECT_EQ(e.line, line) << what;
     EXPECT_EQ(e.file, FILENAME);
   } catch (const std::exception &e) {
@@ -50,37 +49,57 @@ void expect_error(const std::string &text, int line, const std::string &phrase)
 // a complete material with one line replaced (index 0 = line 2 of the file)
 std::string material_with(int index, const std::string &replacement)
 {
-  std::vector<std::string> l = {"# UNITS: si",        "material steel",
-                                "  density 7850",     "  eos linear bulk 160e9",
-                                "  shear 80e9",       "  strength von_mises yield 350e6",
-                                "  failure none",     "end"};
+  std::vector<std::string> l = {"# UNITS: si",    "material steel",
+                                "  density 7850", "  eos linear bulk 160e9",
+                                "  shear 80e9",   "  strength von_mises yield 350e6",
+                                "  failure none", "end"};
   l[index + 1] = replacement;
   return lines(l);
 }
 
 const std::string GOOD = lines({
-    "# UNITS: si",                                        // 1
-    "# two solids and a fluid",                           // 2
-    "",                                                   // 3
-    "material steel   # a comment after the name",        // 4
-    "  density   7850.0",                                 // 5
-    "  eos       linear bulk 160.0e9",                    // 6
-    "  shear     80e9",                                   // 7
-    "  strength  von_mises yield 350.0e6",                // 8
-    "  failure   none",                                   // 9
-    "end",                                                // 10
-    "",                                                   // 11
-    "material al_elastic",                                // 12
-    "\tdensity 2703",                                     // 13
-    "  eos linear   bulk   67.55e9   # K = E / 3(1-2nu)", // 14
-    "  shear 25.90e9",                                    // 15
-    "  strength elastic",                                 // 16
-    "end",                                                // 17
-    "material water",                                     // 18
-    "  density 1000",                                     // 19
-    "  eos linear bulk 2.2e9",                            // 20
-    "end",                                                // 21
+    "# UNITS: si",                                           // 1
+    "# two solids and a fluid",                              // 2
+    "",                                                      // 3
+    "material steel   # a comment after the name",           // 4
+    "  density   7850.0",                                    // 5
+    "  eos       linear bulk 160.0e9",                       // 6
+    "  shear     80e9",                                      // 7
+    "  strength  von_mises yield 350.0e6",                   // 8
+    "  failure   none",                                      // 9
+    "end",                                                   // 10
+    "",                                                      // 11
+    "material al_elastic",                                   // 12
+    "\tdensity 2703",                                        // 13
+    "  eos linear   bulk   67.55e9   # K = E / 3(1-2nu)",    // 14
+    "  shear 25.90e9",                                       // 15
+    "  strength elastic",                                    // 16
+    "end",                                                   // 17
+    "material water",                                        // 18
+    "  density 1000",                                        // 19
+    "  eos linear bulk 2.2e9",                               // 20
+    "end",                                                   // 21
 });
+
+/* the principal Hugoniot of material m from rest (rho0, e = 0): for a particle speed
+   up the shock speed Us solves p(rho0 Us / (Us - up), up^2 / 2) = rho0 Us up; the
+   root above the acoustic limit by bisection (the residual is negative at Us ->
+   infinity, positive near up); c0 the bulk sound speed at rest */
+double hugoniot_shock_speed(const Material &m, double c0, double up)
+{
+  const double rho0 = m.rho0;
+  auto residual = [&](double us) {
+    return m.pressure(rho0 * us / (us - up), 0.5 * up * up) - rho0 * us * up;
+  };
+  double lo = 1.05 * up + c0 * 0.5, hi = 10.0 * (c0 + 2.0 * up);
+  EXPECT_GT(residual(lo), 0.0) << up;
+  EXPECT_LT(residual(hi), 0.0) << up;
+  for (int k = 0; k < 200; ++k) {
+    const double mid = 0.5 * (lo + hi);
+    (residual(mid) > 0.0 ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
 
 }    // namespace
 
@@ -157,8 +176,9 @@ TEST(MaterialFile, UnitsLine)
   const std::string body = lines({"material w", "density 1000", "eos linear bulk 2.2e9", "end"});
   EXPECT_EQ(parse_material_file("# UNITS: metal\n" + body, FILENAME).units, "metal");
   EXPECT_EQ(parse_material_file("UNITS: real   # a comment\n" + body, FILENAME).units, "real");
-  EXPECT_EQ(parse_material_file("# DATE: 2024-01-01 UNITS: si CONTRIBUTOR: x\n" + body, FILENAME).units,
-            "si");
+  EXPECT_EQ(
+      parse_material_file("# DATE: 2024-01-01 UNITS: si CONTRIBUTOR: x\n" + body, FILENAME).units,
+      "si");
   // only the first line counts
   expect_error("# a comment\n# UNITS: si\n" + body, 1, "UNITS");
   expect_error("# UNITS:\n" + body, 1, "needs a units style");
@@ -178,8 +198,8 @@ TEST(MaterialFile, WindowsLineEndings)
 
 TEST(MaterialFile, NoTrailingNewline)
 {
-  const MaterialLibrary lib =
-      parse_material_file("# UNITS: si\nmaterial w\ndensity 1000\neos linear bulk 2.2e9\nend", FILENAME);
+  const MaterialLibrary lib = parse_material_file(
+      "# UNITS: si\nmaterial w\ndensity 1000\neos linear bulk 2.2e9\nend", FILENAME);
   ASSERT_EQ(lib.materials.size(), 1u);
 }
 
@@ -210,7 +230,8 @@ TEST(MaterialFile, ShippedAluminium)
   const auto el = lib.find("al6061_t6_elastic");
   ASSERT_TRUE(el);
   EXPECT_FALSE(el->is_plastic());
-  EXPECT_EQ(el->longitudinal_sound_speed(el->rho0, 0.0), al->longitudinal_sound_speed(al->rho0, 0.0));
+  EXPECT_EQ(el->longitudinal_sound_speed(el->rho0, 0.0),
+            al->longitudinal_sound_speed(al->rho0, 0.0));
 }
 
 /* the soil of examples/bolide-soil (Tillotson with granite's hot-state parameters and
@@ -235,21 +256,9 @@ TEST(MaterialFile, BolideSoilTillotson)
   const double c0 = std::sqrt(soil->eos->bulk_sound_speed_sq(rho0, 0.0));
   EXPECT_NEAR(c0, 1888.3, 0.1);
 
-  // the principal Hugoniot: for a particle speed up the shock speed Us solves
-  // p(rho0 Us / (Us - up), up^2 / 2) = rho0 Us up; the root above the acoustic limit
-  // by bisection (the residual is negative at Us -> infinity, positive near up)
+  // the principal Hugoniot (hugoniot_shock_speed)
   auto shock_speed = [&](double up) {
-    auto residual = [&](double us) {
-      return soil->pressure(rho0 * us / (us - up), 0.5 * up * up) - rho0 * us * up;
-    };
-    double lo = 1.05 * up + c0 * 0.5, hi = 10.0 * (c0 + 2.0 * up);
-    EXPECT_GT(residual(lo), 0.0) << up;
-    EXPECT_LT(residual(hi), 0.0) << up;
-    for (int k = 0; k < 200; ++k) {
-      const double mid = 0.5 * (lo + hi);
-      (residual(mid) > 0.0 ? lo : hi) = mid;
-    }
-    return 0.5 * (lo + hi);
+    return hugoniot_shock_speed(*soil, c0, up);
   };
   // weak shocks (the precursor of the 1 km/s impact, up of 0.1-0.3 km/s at 1-8 m):
   // within 1 % (B is set for that, second order in mu)
@@ -303,19 +312,9 @@ TEST(MaterialFile, BolideIronTillotson)
   EXPECT_NEAR(c0, std::sqrt(128.0e9 / 7800.0), 0.1);
   EXPECT_NEAR(iron->pressure(rho0, 0.0), 0.0, 1.0);
 
-  // the principal Hugoniot, as for the soil above
+  // the principal Hugoniot (hugoniot_shock_speed)
   auto shock_speed = [&](double up) {
-    auto residual = [&](double us) {
-      return iron->pressure(rho0 * us / (us - up), 0.5 * up * up) - rho0 * us * up;
-    };
-    double lo = 1.05 * up + c0 * 0.5, hi = 10.0 * (c0 + 2.0 * up);
-    EXPECT_GT(residual(lo), 0.0) << up;
-    EXPECT_LT(residual(hi), 0.0) << up;
-    for (int k = 0; k < 200; ++k) {
-      const double mid = 0.5 * (lo + hi);
-      (residual(mid) > 0.0 ? lo : hi) = mid;
-    }
-    return 0.5 * (lo + hi);
+    return hugoniot_shock_speed(*iron, c0, up);
   };
   for (double up : {50.0, 300.0, 1000.0, 2000.0, 3000.0, 5000.0}) {
     const double steel = 4569.0 + 1.49 * up;
@@ -357,7 +356,8 @@ TEST(MaterialFileErrors, NoMaterial)
 
 TEST(MaterialFileErrors, OutsideAMaterial)
 {
-  expect_error(lines({"# UNITS: si", "density 1000"}), 2, "expected 'material NAME', got 'density'");
+  expect_error(lines({"# UNITS: si", "density 1000"}), 2,
+               "expected 'material NAME', got 'density'");
   expect_error(lines({"# UNITS: si", "material"}), 2, "exactly one name");
   expect_error(lines({"# UNITS: si", "material a b"}), 2, "exactly one name");
 }
@@ -371,7 +371,8 @@ TEST(MaterialFileErrors, UnknownKeyword)
 TEST(MaterialFileErrors, UnknownModel)
 {
   expect_error(material_with(2, "  eos ideal_gas gamma 1.4"), 4, "unknown eos model 'ideal_gas'");
-  expect_error(material_with(4, "  strength tresca yield 1e8"), 6, "unknown strength model 'tresca'");
+  expect_error(material_with(4, "  strength tresca yield 1e8"), 6,
+               "unknown strength model 'tresca'");
   expect_error(material_with(5, "  failure cracks"), 7, "unknown failure model 'cracks'");
   expect_error(material_with(2, "  eos"), 4, "'eos' needs a model name");
 }
@@ -555,14 +556,17 @@ TEST(MaterialFileErrors, WrongValueName)
 {
   expect_error(material_with(2, "  eos linear bilk 1e9"), 4, "expected 'bulk', got 'bilk'");
   expect_error(material_with(2, "  eos linear 1e9"), 4, "expected 'bulk', got '1e9'");
-  expect_error(material_with(4, "  strength von_mises sigma_y 1e8"), 6, "expected 'yield', got 'sigma_y'");
+  expect_error(material_with(4, "  strength von_mises sigma_y 1e8"), 6,
+               "expected 'yield', got 'sigma_y'");
 }
 
 TEST(MaterialFileErrors, NonNumericValue)
 {
-  expect_error(material_with(2, "  eos linear bulk 1e9x"), 4, "expected a number for 'bulk' of eos linear, got '1e9x'");
+  expect_error(material_with(2, "  eos linear bulk 1e9x"), 4,
+               "expected a number for 'bulk' of eos linear, got '1e9x'");
   expect_error(material_with(2, "  eos linear bulk abc"), 4, "expected a number");
-  expect_error(material_with(1, "  density heavy"), 3, "expected a number for 'density', got 'heavy'");
+  expect_error(material_with(1, "  density heavy"), 3,
+               "expected a number for 'density', got 'heavy'");
   expect_error(material_with(3, "  shear 8O"), 5, "expected a number");
   expect_error(material_with(4, "  strength von_mises yield 3,5e8"), 6, "expected a number");
   expect_error(material_with(1, "  density 1e999"), 3, "expected a number");
@@ -571,7 +575,8 @@ TEST(MaterialFileErrors, NonNumericValue)
 TEST(MaterialFileErrors, ExtraValue)
 {
   expect_error(material_with(2, "  eos linear bulk 1e9 2e9"), 4, "unexpected extra value '2e9'");
-  expect_error(material_with(4, "  strength von_mises yield 1e8 extra"), 6, "unexpected extra value 'extra'");
+  expect_error(material_with(4, "  strength von_mises yield 1e8 extra"), 6,
+               "unexpected extra value 'extra'");
   expect_error(material_with(4, "  strength elastic 1"), 6, "unexpected extra value '1'");
   expect_error(material_with(5, "  failure none 0"), 7, "unexpected extra value '0'");
   expect_error(material_with(1, "  density 7850 8000"), 3, "'density' takes exactly one value");
@@ -582,9 +587,11 @@ TEST(MaterialFileErrors, NonPositiveValues)
 {
   for (const char *bad : {"0", "-7850", "0.0", "-0", "nan", "inf"}) {
     SCOPED_TRACE(bad);
-    expect_error(material_with(1, std::string("  density ") + bad), 3, "'density' must be positive");
+    expect_error(material_with(1, std::string("  density ") + bad), 3,
+                 "'density' must be positive");
     expect_error(material_with(3, std::string("  shear ") + bad), 5, "'shear' must be positive");
-    expect_error(material_with(2, std::string("  eos linear bulk ") + bad), 4, "bulk must be positive");
+    expect_error(material_with(2, std::string("  eos linear bulk ") + bad), 4,
+                 "bulk must be positive");
     expect_error(material_with(4, std::string("  strength von_mises yield ") + bad), 6,
                  "yield must be positive");
   }
@@ -614,7 +621,8 @@ TEST(MaterialFileErrors, MissingEos)
 
 TEST(MaterialFileErrors, MissingDensity)
 {
-  expect_error(lines({"# UNITS: si", "material a", "shear 1", "end"}), 4, "material a: missing 'density'");
+  expect_error(lines({"# UNITS: si", "material a", "shear 1", "end"}), 4,
+               "material a: missing 'density'");
   // the eos needs the reference density
   expect_error(lines({"# UNITS: si", "material a", "eos linear bulk 1", "density 1", "end"}), 3,
                "'density' must come before 'eos' in material a");
@@ -622,7 +630,8 @@ TEST(MaterialFileErrors, MissingDensity)
 
 TEST(MaterialFileErrors, RepeatedLines)
 {
-  expect_error(material_with(3, "  eos linear bulk 1e9"), 5, "more than one 'eos' line in material steel");
+  expect_error(material_with(3, "  eos linear bulk 1e9"), 5,
+               "more than one 'eos' line in material steel");
   expect_error(material_with(5, "  strength elastic"), 7, "more than one 'strength' line");
   expect_error(material_with(3, "  density 7850"), 5, "'density' given twice in material steel");
   expect_error(material_with(5, "  shear 80e9"), 7, "'shear' given twice");

@@ -207,7 +207,7 @@ TEST(ReconstructedFlux, LinearFieldHasNoRiemannDissipation)
       rj.t[c] = Reconstruction::traction_right(rc.theta, rc.central, rc.compress, p.i.t[c],
                                                p.j.t[c], p.i.v[c], p.j.v[c], p.j.z, bt, bv);
     }
-    const PairFlux f = set.flux(p, 1.0, ri, rj);
+    const PairFlux f = set.flux(p, 1.0, ri.t, rj.t);
     const double riemann = 2.0 / (2700.0 * 2700.0);
     for (int c = 0; c < 3; c++) {
       EXPECT_NEAR(f.w[c], 0.5 * (p.i.v[c] + p.j.v[c]), 1e-12) << limiter_name(l);
@@ -216,10 +216,10 @@ TEST(ReconstructedFlux, LinearFieldHasNoRiemannDissipation)
     // without reconstruction the first-order solution dissipates: t* differs from the mean
     const PairFlux g = set.flux(p, 1.0);
     EXPECT_GT(std::fabs(g.T[0] - f.T[0]), 1e-3 * std::fabs(f.T[0]));
-    EXPECT_EQ(set.flux(p, 1.0, p.i, p.j).T, g.T);
+    EXPECT_EQ(set.flux(p, 1.0, p.i.t, p.j.t).T, g.T);
     // hybrid at chi = 0 is plain SPH whatever the Riemann states
     SchemeSettings hyb;
-    EXPECT_EQ(hyb.flux(p, 0.0, ri, rj).T, hyb.flux(p, 0.0).T);
+    EXPECT_EQ(hyb.flux(p, 0.0, ri.t, rj.t).T, hyb.flux(p, 0.0).T);
   }
 }
 

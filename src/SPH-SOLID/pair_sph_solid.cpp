@@ -439,24 +439,24 @@ void PairSPHSolid::pair_loop_full(int iifrom, int iito, const PairSink &out, Nei
           const double *gj = rg + NG * nj[k];
           const double d0 = ndx[k], d1 = ndy[k], d2 = ndz[k];
           // predicted changes over d = x_j - x_i: velocity, then stress and traction
-          const double pvi0 = gi[GV + 0] * d0 + gi[GV + 1] * d1 + gi[GV + 2] * d2;
-          const double pvi1 = gi[GV + 3] * d0 + gi[GV + 4] * d1 + gi[GV + 5] * d2;
-          const double pvi2 = gi[GV + 6] * d0 + gi[GV + 7] * d1 + gi[GV + 8] * d2;
-          const double pvj0 = gj[GV + 0] * d0 + gj[GV + 1] * d1 + gj[GV + 2] * d2;
-          const double pvj1 = gj[GV + 3] * d0 + gj[GV + 4] * d1 + gj[GV + 5] * d2;
-          const double pvj2 = gj[GV + 6] * d0 + gj[GV + 7] * d1 + gj[GV + 8] * d2;
-          const double psi0 = gi[GS + 0] * d0 + gi[GS + 1] * d1 + gi[GS + 2] * d2;
-          const double psi1 = gi[GS + 3] * d0 + gi[GS + 4] * d1 + gi[GS + 5] * d2;
-          const double psi2 = gi[GS + 6] * d0 + gi[GS + 7] * d1 + gi[GS + 8] * d2;
-          const double psi3 = gi[GS + 9] * d0 + gi[GS + 10] * d1 + gi[GS + 11] * d2;
-          const double psi4 = gi[GS + 12] * d0 + gi[GS + 13] * d1 + gi[GS + 14] * d2;
-          const double psi5 = gi[GS + 15] * d0 + gi[GS + 16] * d1 + gi[GS + 17] * d2;
-          const double psj0 = gj[GS + 0] * d0 + gj[GS + 1] * d1 + gj[GS + 2] * d2;
-          const double psj1 = gj[GS + 3] * d0 + gj[GS + 4] * d1 + gj[GS + 5] * d2;
-          const double psj2 = gj[GS + 6] * d0 + gj[GS + 7] * d1 + gj[GS + 8] * d2;
-          const double psj3 = gj[GS + 9] * d0 + gj[GS + 10] * d1 + gj[GS + 11] * d2;
-          const double psj4 = gj[GS + 12] * d0 + gj[GS + 13] * d1 + gj[GS + 14] * d2;
-          const double psj5 = gj[GS + 15] * d0 + gj[GS + 16] * d1 + gj[GS + 17] * d2;
+          const double pvi0 = ReconGradient::change(gi, GV + 0, d0, d1, d2);
+          const double pvi1 = ReconGradient::change(gi, GV + 3, d0, d1, d2);
+          const double pvi2 = ReconGradient::change(gi, GV + 6, d0, d1, d2);
+          const double pvj0 = ReconGradient::change(gj, GV + 0, d0, d1, d2);
+          const double pvj1 = ReconGradient::change(gj, GV + 3, d0, d1, d2);
+          const double pvj2 = ReconGradient::change(gj, GV + 6, d0, d1, d2);
+          const double psi0 = ReconGradient::change(gi, GS + 0, d0, d1, d2);
+          const double psi1 = ReconGradient::change(gi, GS + 3, d0, d1, d2);
+          const double psi2 = ReconGradient::change(gi, GS + 6, d0, d1, d2);
+          const double psi3 = ReconGradient::change(gi, GS + 9, d0, d1, d2);
+          const double psi4 = ReconGradient::change(gi, GS + 12, d0, d1, d2);
+          const double psi5 = ReconGradient::change(gi, GS + 15, d0, d1, d2);
+          const double psj0 = ReconGradient::change(gj, GS + 0, d0, d1, d2);
+          const double psj1 = ReconGradient::change(gj, GS + 3, d0, d1, d2);
+          const double psj2 = ReconGradient::change(gj, GS + 6, d0, d1, d2);
+          const double psj3 = ReconGradient::change(gj, GS + 9, d0, d1, d2);
+          const double psj4 = ReconGradient::change(gj, GS + 12, d0, d1, d2);
+          const double psj5 = ReconGradient::change(gj, GS + 15, d0, d1, d2);
           const double pti0 = psi0 * e0 + psi3 * e1 + psi4 * e2;
           const double pti1 = psi3 * e0 + psi1 * e1 + psi5 * e2;
           const double pti2 = psi4 * e0 + psi5 * e1 + psi2 * e2;
@@ -484,15 +484,15 @@ void PairSPHSolid::pair_loop_full(int iifrom, int iito, const PairSink &out, Nei
         const double inv_zsum = 1.0 / (ai.z + zj);
         const double a_i = ai.inv_rho * ai.inv_rho, a_j = inv_rhoj * inv_rhoj;
         const double riemann = 2.0 * ai.inv_rho * inv_rhoj;
-        const SchemeSettings::FluxComponent c0 = SchemeSettings::flux_component<S>(
-            xr, a_i, a_j, pi, ai.z, zj, inv_zsum, riemann, ai.v[0], vj0, ti0, tj0, e0, ai.v[0], vj0,
-            tr_i0, tr_j0);
-        const SchemeSettings::FluxComponent c1 = SchemeSettings::flux_component<S>(
-            xr, a_i, a_j, pi, ai.z, zj, inv_zsum, riemann, ai.v[1], vj1, ti1, tj1, e1, ai.v[1], vj1,
-            tr_i1, tr_j1);
-        const SchemeSettings::FluxComponent c2 = SchemeSettings::flux_component<S>(
-            xr, a_i, a_j, pi, ai.z, zj, inv_zsum, riemann, ai.v[2], vj2, ti2, tj2, e2, ai.v[2], vj2,
-            tr_i2, tr_j2);
+        const SchemeSettings::FluxComponent c0 =
+            SchemeSettings::flux_component<S>(xr, a_i, a_j, pi, ai.z, zj, inv_zsum, riemann,
+                                              ai.v[0], vj0, ti0, tj0, e0, tr_i0, tr_j0);
+        const SchemeSettings::FluxComponent c1 =
+            SchemeSettings::flux_component<S>(xr, a_i, a_j, pi, ai.z, zj, inv_zsum, riemann,
+                                              ai.v[1], vj1, ti1, tj1, e1, tr_i1, tr_j1);
+        const SchemeSettings::FluxComponent c2 =
+            SchemeSettings::flux_component<S>(xr, a_i, a_j, pi, ai.z, zj, inv_zsum, riemann,
+                                              ai.v[2], vj2, ti2, tj2, e2, tr_i2, tr_j2);
         const double w0 = c0.w, w1 = c1.w, w2 = c2.w, T0 = c0.T, T1 = c1.T, T2 = c2.T;
 
         // the pair equations, i's side (v_i - w, T)
@@ -650,19 +650,19 @@ template <bool RZ> void PairSPHSolid::pair_loop_geometry(int iifrom, int iito, c
       PairFlux flux;
       if (reconstruct && coupling == COUPLED_CONTINUUM) {
         // the Riemann part between the states extrapolated to the pair midpoint
-        ContactSide ri = ps.i, rj = ps.j;
+        Vector3d tr_i, tr_j;
         double pvi[3], pti[3], pvj[3], ptj[3];
         ReconGradient::predicted_changes(rgrad[i], d[0], d[1], d[2], e[0], e[1], e[2], pvi, pti);
         ReconGradient::predicted_changes(rgrad[j], d[0], d[1], d[2], e[0], e[1], e[2], pvj, ptj);
         for (int c = 0; c < 3; c++) {
-          ri.t[c] =
+          tr_i[c] =
               Reconstruction::traction_left(rc.theta, rc.central, rc.compress, ps.i.t[c], ps.j.t[c],
                                             ps.i.v[c], ps.j.v[c], ps.i.z, pti[c], pvi[c]);
-          rj.t[c] = Reconstruction::traction_right(rc.theta, rc.central, rc.compress, ps.i.t[c],
+          tr_j[c] = Reconstruction::traction_right(rc.theta, rc.central, rc.compress, ps.i.t[c],
                                                    ps.j.t[c], ps.i.v[c], ps.j.v[c], ps.j.z, ptj[c],
                                                    pvj[c]);
         }
-        flux = sch.flux(ps, sch.pair_chi(ai.chi, aj.chi), ri, rj);
+        flux = sch.flux(ps, sch.pair_chi(ai.chi, aj.chi), tr_i, tr_j);
       } else {
         flux = sch.flux(ps, sch.pair_chi(ai.chi, aj.chi));
       }

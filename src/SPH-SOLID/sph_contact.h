@@ -175,33 +175,34 @@ struct SchemeSettings {
 
   /* (w, T) of the pair for Riemann fraction chi: the part of the scheme that
      differs between schemes; the caller applies the common pair equations.
-     ri, rj: the states the Riemann part sees (sph_reconstruct.h: i's and j's
-     states extrapolated to the pair midpoint); by default the particles' own */
+     tr_i, tr_j: the tractions the Riemann part sees (sph_reconstruct.h: i's and
+     j's states extrapolated to the pair midpoint, expressed as tractions with the
+     particles' own velocities); by default the particles' own */
   SPHSOLID_ALWAYS_INLINE PairFlux flux(const PairStates &s, double chi) const
   {
-    return flux(s, chi, s.i, s.j);
+    return flux(s, chi, s.i.t, s.j.t);
   }
-  SPHSOLID_ALWAYS_INLINE PairFlux flux(const PairStates &s, double chi, const ContactSide &ri,
-                                       const ContactSide &rj) const
+  SPHSOLID_ALWAYS_INLINE PairFlux flux(const PairStates &s, double chi, const Vector3d &tr_i,
+                                       const Vector3d &tr_j) const
   {
     switch (scheme) {
       case Scheme::NONE:
-        return flux_of<Scheme::NONE>(s, chi, ri, rj);
+        return flux_of<Scheme::NONE>(s, chi, tr_i, tr_j);
       case Scheme::VISCOUS:
-        return flux_of<Scheme::VISCOUS>(s, chi, ri, rj);
+        return flux_of<Scheme::VISCOUS>(s, chi, tr_i, tr_j);
       case Scheme::RIEMANN:
-        return flux_of<Scheme::RIEMANN>(s, chi, ri, rj);
+        return flux_of<Scheme::RIEMANN>(s, chi, tr_i, tr_j);
       case Scheme::HYBRIDIZED:
-        return flux_of<Scheme::HYBRIDIZED>(s, chi, ri, rj);
+        return flux_of<Scheme::HYBRIDIZED>(s, chi, tr_i, tr_j);
       case Scheme::HYBRID:
       default:
-        return flux_of<Scheme::HYBRID>(s, chi, ri, rj);
+        return flux_of<Scheme::HYBRID>(s, chi, tr_i, tr_j);
     }
   }
 
   template <Scheme S>
-  SPHSOLID_ALWAYS_INLINE PairFlux flux_of(const PairStates &s, double chi, const ContactSide &ri,
-                                          const ContactSide &rj) const
+  SPHSOLID_ALWAYS_INLINE PairFlux flux_of(const PairStates &s, double chi, const Vector3d &tr_i,
+                                          const Vector3d &tr_j) const
   {
     const double x = riemann_weight<S>(chi);
     const double pi =
@@ -213,7 +214,7 @@ struct SchemeSettings {
     for (int k = 0; k < 3; ++k) {
       const FluxComponent c =
           flux_component<S>(x, a_i, a_j, pi, s.i.z, s.j.z, inv_zsum, riemann, s.i.v[k], s.j.v[k],
-                            s.i.t[k], s.j.t[k], s.e[k], ri.v[k], rj.v[k], ri.t[k], rj.t[k]);
+                            s.i.t[k], s.j.t[k], s.e[k], tr_i[k], tr_j[k]);
       f.w[k] = c.w;
       f.T[k] = c.T;
     }
@@ -249,15 +250,15 @@ struct SchemeSettings {
 
   /* one component of (w, T) from the components of v, t and e: x the Riemann
      weight, a = 1 / rho^2, pi the viscosity, z the impedances, inv_zsum =
-     1 / (z_i + z_j), riemann = 2 / (rho_i rho_j); vr, tr the states of the
-     Riemann part (reconstructed, or v and t themselves) */
+     1 / (z_i + z_j), riemann = 2 / (rho_i rho_j); tr the tractions of the
+     Riemann part (reconstructed, or t itself) */
   template <Scheme S>
   static SPHSOLID_ALWAYS_INLINE FluxComponent flux_component(double x, double a_i, double a_j,
                                                              double pi, double z_i, double z_j,
                                                              double inv_zsum, double riemann,
                                                              double v_i, double v_j, double t_i,
-                                                             double t_j, double e, double vr_i,
-                                                             double vr_j, double tr_i, double tr_j)
+                                                             double t_j, double e, double tr_i,
+                                                             double tr_j)
   {
     double w = 0.0, T = 0.0;
     if (S != Scheme::RIEMANN) {
@@ -266,8 +267,8 @@ struct SchemeSettings {
       T = plain * (a_i * t_i + a_j * t_j - (S == Scheme::VISCOUS ? pi * e : 0.0));
     }
     if (S != Scheme::NONE && S != Scheme::VISCOUS) {
-      w += x * contact_velocity(z_i, z_j, inv_zsum, vr_i, vr_j, tr_i, tr_j);
-      T += x * riemann * contact_traction(z_i, z_j, inv_zsum, vr_i, vr_j, tr_i, tr_j);
+      w += x * contact_velocity(z_i, z_j, inv_zsum, v_i, v_j, tr_i, tr_j);
+      T += x * riemann * contact_traction(z_i, z_j, inv_zsum, v_i, v_j, tr_i, tr_j);
     }
     return {w, T};
   }
@@ -280,7 +281,7 @@ struct SchemeSettings {
                                                              double t_j, double e)
   {
     return flux_component<S>(x, a_i, a_j, pi, z_i, z_j, inv_zsum, riemann, v_i, v_j, t_i, t_j, e,
-                             v_i, v_j, t_i, t_j);
+                             t_i, t_j);
   }
 };
 

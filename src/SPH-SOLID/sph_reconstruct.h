@@ -190,17 +190,23 @@ struct ReconGradient {
     return true;
   }
 
+  /* the change over d = x_j - x_i of the quantity whose gradient starts at
+     g[first] (GRAD_V + 3 a: v_a, GRAD_S + 3 c: sigma_c) */
+  static SPHSOLID_RECON_INLINE double change(const double *g, int first, double d0, double d1,
+                                             double d2)
+  {
+    return g[first] * d0 + g[first + 1] * d1 + g[first + 2] * d2;
+  }
+
   /* the changes over d = x_j - x_i that gradients g predict: of the velocity
      (dv[3]) and of the traction sigma e (dt[3]), e = d / r */
   static SPHSOLID_RECON_INLINE void predicted_changes(const double *g, double d0, double d1,
                                                       double d2, double e0, double e1, double e2,
                                                       double *dv, double *dt)
   {
-    for (int a = 0; a < 3; a++)
-      dv[a] = g[GRAD_V + 3 * a] * d0 + g[GRAD_V + 3 * a + 1] * d1 + g[GRAD_V + 3 * a + 2] * d2;
+    for (int a = 0; a < 3; a++) dv[a] = change(g, GRAD_V + 3 * a, d0, d1, d2);
     double ds[6];
-    for (int c = 0; c < 6; c++)
-      ds[c] = g[GRAD_S + 3 * c] * d0 + g[GRAD_S + 3 * c + 1] * d1 + g[GRAD_S + 3 * c + 2] * d2;
+    for (int c = 0; c < 6; c++) ds[c] = change(g, GRAD_S + 3 * c, d0, d1, d2);
     dt[0] = ds[0] * e0 + ds[3] * e1 + ds[4] * e2;
     dt[1] = ds[3] * e0 + ds[1] * e1 + ds[5] * e2;
     dt[2] = ds[4] * e0 + ds[5] * e1 + ds[2] * e2;
