@@ -5,6 +5,7 @@
 ------------------------------------------------------------------------- */
 
 #include "sph_kernel.h"
+#include "sph_neighbour_gather.h"
 
 #include <gtest/gtest.h>
 
@@ -15,6 +16,7 @@
 #include <cstdio>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 using namespace SPHSolid;
 
@@ -371,4 +373,98 @@ TEST(ExpNonPositive, WithinTwoUlpOfStdExp)
   for (const double x : {0.0, -1.0e-300, -0.5 * std::log(2.0), -std::log(2.0), -30.0, -700.0})
     EXPECT_NEAR(exp_nonpositive(x) / std::exp(x), 1.0, 4.5e-16) << "x = " << x;
   EXPECT_EQ(exp_nonpositive(0.0), 1.0);
+}
+
+// ---------------------------------------------------------------------------
+// the neighbours within the cutoff, packed for the pair loop (sph_neighbour_gather.h)
+// ---------------------------------------------------------------------------
+
+namespace {
+struct GatherResult {
+  int n;
+  std::vector<double> dx, dy, dz, r2;
+  std::vector<long> j;
+};
+
+template <class Gather> GatherResult run_gather(int jnum, Gather gather)
+{
+  GatherResult g;
+  // room for whole registers past the last row, as the pair loop reserves it
+  g.dx.assign(jnum + 4, 0.0), g.dy = g.dz = g.r2 = g.dx;
+  g.j.assign(jnum + 4, -1);
+  g.n = gather(NeighbourColumns{g.dx.data(), g.dy.data(), g.dz.data(), g.r2.data(), g.j.data()});
+  return g;
+}
+}    // namespace
+
+// every list length 0..40 (whole blocks of 4 and remainders), neighbour entries with the
+// special-bond bits set (LAMMPS's top two bits), points scattered across the cutoff
+TEST(NeighbourGather, SameNeighboursInListOrderAsTheScalarLoop)
+{
+  constexpr int mask = 0x3FFFFFFF;
+  constexpr int natoms = 200;
+  std::vector<double> x(3 * natoms);
+  unsigned seed = 12345u;
+  auto uniform01 = [&seed]() {
+    seed = seed * 1664525u + 1013904223u;
+    return (seed >> 8) * (1.0 / 16777216.0);
+  };
+  for (double &c : x) c = 4.0 * uniform01() - 2.0;
+  const double xi[3] = {0.1, -0.2, 0.05};
+  const double cutsq = 1.5 * 1.5;
+  long brute_total = 0, kept_total = 0;
+  for (int jnum = 0; jnum <= 40; jnum++) {
+    std::vector<int> jlist(jnum);
+    for (int jj = 0; jj < jnum; jj++) {
+      const int j = (7 * jj + jnum) % natoms;
+      jlist[jj] = j | ((jj % 3) << 30);
+    }
+    const GatherResult ref = run_gather(jnum, [&](const NeighbourColumns &c) {
+      return gather_within_cutoff_scalar(jlist.data(), 0, jnum, mask, x.data(), xi, cutsq, c, 0);
+    });
+    const GatherResult got = run_gather(jnum, [&](const NeighbourColumns &c) {
+      return gather_within_cutoff(jlist.data(), jnum, mask, x.data(), xi, cutsq, c);
+    });
+    // the answer by hand: the list's atoms nearer than the cutoff, in list order
+    std::vector<long> expected;
+    for (int jj = 0; jj < jnum; jj++) {
+      const int j = jlist[jj] & mask;
+      const double d0 = x[3 * j] - xi[0], d1 = x[3 * j + 1] - xi[1], d2 = x[3 * j + 2] - xi[2];
+      if (std::sqrt(d0 * d0 + d1 * d1 + d2 * d2) < 1.5) expected.push_back(j);
+    }
+    ASSERT_EQ(got.n, (int) expected.size()) << "jnum " << jnum;
+    ASSERT_EQ(ref.n, got.n) << "jnum " << jnum;
+    for (int k = 0; k < got.n; k++) {
+      EXPECT_EQ(got.j[k], expected[k]) << "jnum " << jnum << " row " << k;
+      const long j = got.j[k];
+      EXPECT_EQ(got.dx[k], x[3 * j] - xi[0]);
+      EXPECT_EQ(got.dy[k], x[3 * j + 1] - xi[1]);
+      EXPECT_EQ(got.dz[k], x[3 * j + 2] - xi[2]);
+      // the same roundings: a run mixing the two stays bit-identical
+      EXPECT_EQ(got.r2[k], ref.r2[k]) << "jnum " << jnum << " row " << k;
+      EXPECT_EQ(got.r2[k], distance_squared(got.dx[k], got.dy[k], got.dz[k]));
+    }
+    brute_total += jnum;
+    kept_total += got.n;
+  }
+  // the points straddle the cutoff: neither none nor all are kept
+  EXPECT_GT(kept_total, brute_total / 10);
+  EXPECT_LT(kept_total, brute_total * 9 / 10);
+}
+
+// the last atom of the coordinate array is read without reading past its z
+TEST(NeighbourGather, LastAtomOfTheArray)
+{
+  std::vector<double> x = {0.0, 0.0, 0.0, 0.5, 0.0, 0.0, 0.0, 0.6, 0.0, 0.0, 0.0, 0.7};
+  const int jlist[4] = {3, 2, 1, 0};
+  const double xi[3] = {0.0, 0.0, 0.0};
+  const GatherResult got = run_gather(4, [&](const NeighbourColumns &c) {
+    return gather_within_cutoff(jlist, 4, ~0, x.data(), xi, 0.65 * 0.65, c);
+  });
+  ASSERT_EQ(got.n, 3);
+  EXPECT_EQ(got.j[0], 2);
+  EXPECT_EQ(got.j[1], 1);
+  EXPECT_EQ(got.j[2], 0);
+  EXPECT_EQ(got.dy[0], 0.6);
+  EXPECT_EQ(got.r2[1], 0.25);
 }

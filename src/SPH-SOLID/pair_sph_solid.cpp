@@ -11,6 +11,7 @@
 
 #include "sph_axisymmetric.h"
 #include "sph_material_file.h"
+#include "sph_neighbour_gather.h"
 
 #include "atom.h"
 #include "comm.h"
@@ -33,7 +34,6 @@
 #include <cstring>
 #include <fstream>
 #include <sstream>
-#include <type_traits>
 
 using namespace LAMMPS_NS;
 using namespace SPHSolid;
@@ -355,31 +355,30 @@ void PairSPHSolid::pair_loop_full(int iifrom, int iito, const PairSink &out, Nei
       nb.uniform_filled = true;
     }
     const double uniform_cutsq = cutsq_i[itype];
-    // one loop, compiled for both cases: the test of `uniform` in it cost 1.4%
-    auto gather = [&](auto uniform_case) {
+    // with per-type h and cutoffs (uniform pairs: sph_neighbour_gather.h)
+    auto gather = [&]() {
       int n = 0;
       for (int jj = 0; jj < jnum; jj++) {
         const int j = jlist[jj] & NEIGHMASK;
         const double dx = x0[3 * j] - xi0, dy = x0[3 * j + 1] - xi1, dz = x0[3 * j + 2] - xi2;
-        const double r2 = dx * dx + dy * dy + dz * dz;
+        const double r2 = distance_squared(dx, dy, dz);
+        const int jtype = type[j];
         ndx[n] = dx;
         ndy[n] = dy;
         ndz[n] = dz;
         nr2[n] = r2;
         nj[n] = j;
-        if constexpr (decltype(uniform_case)::value) {
-          n += r2 < uniform_cutsq;
-        } else {
-          const int jtype = type[j];
-          ninv_h[n] = kscale_i[jtype].inv_h;
-          namp[n] = kscale_i[jtype].amp;
-          nh[n] = h_i[jtype];
-          n += (coupled_i[jtype] != 0) & (r2 < cutsq_i[jtype]);
-        }
+        ninv_h[n] = kscale_i[jtype].inv_h;
+        namp[n] = kscale_i[jtype].amp;
+        nh[n] = h_i[jtype];
+        n += (coupled_i[jtype] != 0) & (r2 < cutsq_i[jtype]);
       }
       return n;
     };
-    const int n = uniform ? gather(std::true_type{}) : gather(std::false_type{});
+    const double xi[3] = {xi0, xi1, xi2};
+    const int n = uniform ? gather_within_cutoff(jlist, jnum, NEIGHMASK, x0, xi, uniform_cutsq,
+                                                 {ndx, ndy, ndz, nr2, nj})
+                          : gather();
     /* padded to whole SIMD registers with i itself at twice the support radius, where
        the kernel and its gradient are zero and so is every term of the sums: the loop
        below then runs no scalar remainder (up to 3 pairs an atom at 3x the cost) */
