@@ -125,7 +125,8 @@ TEST(RiemannContact, ImpactOfDifferentImpedances)
        t* = Z_i (u* - v_i) = Z_i Z_j / (Z_i + Z_j) (v_j - v_i)
           = -(6.4e14 / 5.6e7) * 200 = -1.6e10 / 7 Pa                       */
   const Vector3d e(0.0, 0.0, 1.0);
-  const ContactSide i{200.0 * e, Vector3d::Zero(), 4.0e7}, j{Vector3d::Zero(), Vector3d::Zero(), 1.6e7};
+  const ContactSide i{200.0 * e, Vector3d::Zero(), 4.0e7},
+      j{Vector3d::Zero(), Vector3d::Zero(), 1.6e7};
   const ContactState s = riemann_contact_state(i, j);
   EXPECT_NEAR(s.u.z(), 1000.0 / 7.0, 1e-13 * 200.0);
   EXPECT_NEAR(s.t.z(), -1.6e10 / 7.0, 1e-13 * 1.6e10);
@@ -154,7 +155,8 @@ TEST(RiemannContact, RigidWallLimit)
 {
   // Z_j >> Z_i: j is a rigid wall at rest, u* -> 0, t* -> -Z_i v_i
   const Vector3d e(1.0, 0.0, 0.0);
-  const ContactSide i{100.0 * e, Vector3d::Zero(), 1.0e7}, j{Vector3d::Zero(), Vector3d::Zero(), 1.0e17};
+  const ContactSide i{100.0 * e, Vector3d::Zero(), 1.0e7},
+      j{Vector3d::Zero(), Vector3d::Zero(), 1.0e17};
   const ContactState s = riemann_contact_state(i, j);
   EXPECT_NEAR(s.u.x(), 0.0, 1e-7);
   EXPECT_NEAR(s.t.x(), -1.0e9, 1e-8 * 1.0e9);
@@ -228,7 +230,8 @@ PairStates swapped(const PairStates &p)
 
 TEST(SchemeNames, ParseAndName)
 {
-  for (Scheme s : {Scheme::NONE, Scheme::VISCOUS, Scheme::RIEMANN, Scheme::HYBRIDIZED, Scheme::HYBRID}) {
+  for (Scheme s :
+       {Scheme::NONE, Scheme::VISCOUS, Scheme::RIEMANN, Scheme::HYBRIDIZED, Scheme::HYBRID}) {
     Scheme back = Scheme::NONE;
     ASSERT_TRUE(parse_scheme(scheme_name(s), back)) << scheme_name(s);
     EXPECT_EQ(back, s);
@@ -262,16 +265,19 @@ TEST(SchemeFlux, MomentumConservingUnderSwap)
 {
   // w_ij = w_ji and T_ij = -T_ji for every scheme and blend: pair momentum is conserved
   RandomStates rs;
-  for (Scheme sc : {Scheme::NONE, Scheme::VISCOUS, Scheme::RIEMANN, Scheme::HYBRIDIZED, Scheme::HYBRID}) {
+  for (Scheme sc :
+       {Scheme::NONE, Scheme::VISCOUS, Scheme::RIEMANN, Scheme::HYBRIDIZED, Scheme::HYBRID}) {
     SchemeSettings set;
     set.scheme = sc;
     for (int n = 0; n < 100; ++n) {
       const PairStates p = random_pair(rs);
       const double chi = set.pair_chi(0.5 * (1.0 + rs.u(rs.gen)), 0.5 * (1.0 + rs.u(rs.gen)));
       const PairFlux f = set.flux(p, chi), g = set.flux(swapped(p), chi);
-      const double tscale = (p.i.t.norm() + p.j.t.norm() + stress_scale(p.i, p.j)) / (p.rho_i * p.rho_j) +
+      const double tscale =
+          (p.i.t.norm() + p.j.t.norm() + stress_scale(p.i, p.j)) / (p.rho_i * p.rho_j) +
           p.i.t.norm() / (p.rho_i * p.rho_i) + p.j.t.norm() / (p.rho_j * p.rho_j);
-      EXPECT_LT((f.w - g.w).norm(), TOL * (p.i.v.norm() + p.j.v.norm() + stress_scale(p.i, p.j) / p.i.z))
+      EXPECT_LT((f.w - g.w).norm(),
+                TOL * (p.i.v.norm() + p.j.v.norm() + stress_scale(p.i, p.j) / p.i.z))
           << scheme_name(sc);
       EXPECT_LT((f.T + g.T).norm(), 10 * TOL * tscale) << scheme_name(sc);
     }
@@ -415,4 +421,53 @@ TEST(PairExchange, SlipOnAStiffWallLeavesTheTangentialVelocity)
   EXPECT_EQ(slip.dv_i.x(), 0.0);
   EXPECT_NEAR(slip.T.z(), stick.T.z(), 1e-12 * std::abs(stick.T.z()));
   EXPECT_GT(std::abs(slip.T.z()), 0.0);
+}
+
+// the coefficient form of flux_component against the blend written as in the file's head,
+// (1 - x) plain + x Riemann, with the Riemann part on its own tractions tr
+namespace {
+template <Scheme S, bool RECON> void expect_blend_of_the_two_formulas(std::mt19937 &gen)
+{
+  std::uniform_real_distribution<double> u(-1.0, 1.0), pos(0.5, 2.0), w01(0.0, 1.0);
+  for (int trial = 0; trial < 200; trial++) {
+    const double x = SchemeSettings::riemann_weight<S>(w01(gen));
+    const double rho_i = 2700.0 * pos(gen), rho_j = 2700.0 * pos(gen);
+    const double z_i = 1.4e7 * pos(gen), z_j = 1.4e7 * pos(gen), pi = 1.0e4 * pos(gen);
+    const double v_i = 100.0 * u(gen), v_j = 100.0 * u(gen), e = u(gen);
+    const double t_i = 1.0e8 * u(gen), t_j = 1.0e8 * u(gen);
+    const double tr_i = RECON ? 1.0e8 * u(gen) : t_i, tr_j = RECON ? 1.0e8 * u(gen) : t_j;
+    const double a_i = 1.0 / (rho_i * rho_i), a_j = 1.0 / (rho_j * rho_j);
+    const double inv_zsum = 1.0 / (z_i + z_j), riemann = 2.0 / (rho_i * rho_j);
+    const double pi_s = S == Scheme::VISCOUS ? pi : 0.0;
+
+    const double w_plain = 0.5 * (v_i + v_j), T_plain = a_i * t_i + a_j * t_j - pi_s * e;
+    const double w_riemann = contact_velocity(z_i, z_j, inv_zsum, v_i, v_j, tr_i, tr_j);
+    const double T_riemann = riemann * contact_traction(z_i, z_j, inv_zsum, v_i, v_j, tr_i, tr_j);
+    const double w_ref = (1.0 - x) * w_plain + x * w_riemann;
+    const double T_ref = (1.0 - x) * T_plain + x * T_riemann;
+
+    const SchemeSettings::FluxCoefficients c =
+        SchemeSettings::flux_coefficients<S, RECON>(x, a_i, a_j, pi, z_i, z_j, inv_zsum, riemann);
+    const SchemeSettings::FluxComponent f =
+        SchemeSettings::flux_component<S, RECON>(c, v_i, v_j, t_i, t_j, e, tr_i, tr_j);
+    // to the rounding of sums of terms of size |v| and |t| / rho^2
+    EXPECT_NEAR(f.w, w_ref, 1e-13 * (std::fabs(v_i) + std::fabs(v_j) + 1e-7 * std::fabs(tr_i)))
+        << scheme_name(S) << " recon " << RECON << " x " << x;
+    EXPECT_NEAR(f.T, T_ref, 1e-13 * (a_i * std::fabs(t_i) + a_j * std::fabs(t_j) + pi_s + 1.0))
+        << scheme_name(S) << " recon " << RECON << " x " << x;
+  }
+}
+}    // namespace
+
+TEST(SchemeFlux, CoefficientFormIsTheBlendOfPlainAndRiemann)
+{
+  std::mt19937 gen(7);
+  expect_blend_of_the_two_formulas<Scheme::NONE, false>(gen);
+  expect_blend_of_the_two_formulas<Scheme::VISCOUS, false>(gen);
+  expect_blend_of_the_two_formulas<Scheme::RIEMANN, false>(gen);
+  expect_blend_of_the_two_formulas<Scheme::RIEMANN, true>(gen);
+  expect_blend_of_the_two_formulas<Scheme::HYBRIDIZED, false>(gen);
+  expect_blend_of_the_two_formulas<Scheme::HYBRIDIZED, true>(gen);
+  expect_blend_of_the_two_formulas<Scheme::HYBRID, false>(gen);
+  expect_blend_of_the_two_formulas<Scheme::HYBRID, true>(gen);
 }

@@ -483,15 +483,14 @@ void PairSPHSolid::pair_loop_full(int iifrom, int iito, const PairSink &out, Nei
         const double inv_zsum = 1.0 / (ai.z + zj);
         const double a_i = ai.inv_rho * ai.inv_rho, a_j = inv_rhoj * inv_rhoj;
         const double riemann = 2.0 * ai.inv_rho * inv_rhoj;
+        const SchemeSettings::FluxCoefficients fc =
+            SchemeSettings::flux_coefficients<S, R>(xr, a_i, a_j, pi, ai.z, zj, inv_zsum, riemann);
         const SchemeSettings::FluxComponent c0 =
-            SchemeSettings::flux_component<S>(xr, a_i, a_j, pi, ai.z, zj, inv_zsum, riemann,
-                                              ai.v[0], vj0, ti0, tj0, e0, tr_i0, tr_j0);
+            SchemeSettings::flux_component<S, R>(fc, ai.v[0], vj0, ti0, tj0, e0, tr_i0, tr_j0);
         const SchemeSettings::FluxComponent c1 =
-            SchemeSettings::flux_component<S>(xr, a_i, a_j, pi, ai.z, zj, inv_zsum, riemann,
-                                              ai.v[1], vj1, ti1, tj1, e1, tr_i1, tr_j1);
+            SchemeSettings::flux_component<S, R>(fc, ai.v[1], vj1, ti1, tj1, e1, tr_i1, tr_j1);
         const SchemeSettings::FluxComponent c2 =
-            SchemeSettings::flux_component<S>(xr, a_i, a_j, pi, ai.z, zj, inv_zsum, riemann,
-                                              ai.v[2], vj2, ti2, tj2, e2, tr_i2, tr_j2);
+            SchemeSettings::flux_component<S, R>(fc, ai.v[2], vj2, ti2, tj2, e2, tr_i2, tr_j2);
         const double w0 = c0.w, w1 = c1.w, w2 = c2.w, T0 = c0.T, T1 = c1.T, T2 = c2.T;
 
         // the pair equations, i's side (v_i - w, T)

@@ -180,27 +180,34 @@ struct SchemeSettings {
      particles' own velocities); by default the particles' own */
   SPHSOLID_ALWAYS_INLINE PairFlux flux(const PairStates &s, double chi) const
   {
-    return flux(s, chi, s.i.t, s.j.t);
+    return flux_as<false>(s, chi, s.i.t, s.j.t);
   }
   SPHSOLID_ALWAYS_INLINE PairFlux flux(const PairStates &s, double chi, const Vector3d &tr_i,
                                        const Vector3d &tr_j) const
   {
+    return flux_as<true>(s, chi, tr_i, tr_j);
+  }
+
+  template <bool RECON>
+  SPHSOLID_ALWAYS_INLINE PairFlux flux_as(const PairStates &s, double chi, const Vector3d &tr_i,
+                                          const Vector3d &tr_j) const
+  {
     switch (scheme) {
       case Scheme::NONE:
-        return flux_of<Scheme::NONE>(s, chi, tr_i, tr_j);
+        return flux_of<Scheme::NONE, RECON>(s, chi, tr_i, tr_j);
       case Scheme::VISCOUS:
-        return flux_of<Scheme::VISCOUS>(s, chi, tr_i, tr_j);
+        return flux_of<Scheme::VISCOUS, RECON>(s, chi, tr_i, tr_j);
       case Scheme::RIEMANN:
-        return flux_of<Scheme::RIEMANN>(s, chi, tr_i, tr_j);
+        return flux_of<Scheme::RIEMANN, RECON>(s, chi, tr_i, tr_j);
       case Scheme::HYBRIDIZED:
-        return flux_of<Scheme::HYBRIDIZED>(s, chi, tr_i, tr_j);
+        return flux_of<Scheme::HYBRIDIZED, RECON>(s, chi, tr_i, tr_j);
       case Scheme::HYBRID:
       default:
-        return flux_of<Scheme::HYBRID>(s, chi, tr_i, tr_j);
+        return flux_of<Scheme::HYBRID, RECON>(s, chi, tr_i, tr_j);
     }
   }
 
-  template <Scheme S>
+  template <Scheme S, bool RECON>
   SPHSOLID_ALWAYS_INLINE PairFlux flux_of(const PairStates &s, double chi, const Vector3d &tr_i,
                                           const Vector3d &tr_j) const
   {
@@ -210,11 +217,12 @@ struct SchemeSettings {
     const double inv_zsum = 1.0 / (s.i.z + s.j.z);
     const double a_i = s.inv_rho_i * s.inv_rho_i, a_j = s.inv_rho_j * s.inv_rho_j;
     const double riemann = 2.0 * s.inv_rho_i * s.inv_rho_j;
+    const FluxCoefficients fc =
+        flux_coefficients<S, RECON>(x, a_i, a_j, pi, s.i.z, s.j.z, inv_zsum, riemann);
     PairFlux f;
     for (int k = 0; k < 3; ++k) {
-      const FluxComponent c =
-          flux_component<S>(x, a_i, a_j, pi, s.i.z, s.j.z, inv_zsum, riemann, s.i.v[k], s.j.v[k],
-                            s.i.t[k], s.j.t[k], s.e[k], tr_i[k], tr_j[k]);
+      const FluxComponent c = flux_component<S, RECON>(fc, s.i.v[k], s.j.v[k], s.i.t[k], s.j.t[k],
+                                                       s.e[k], tr_i[k], tr_j[k]);
       f.w[k] = c.w;
       f.T[k] = c.T;
     }
@@ -248,40 +256,81 @@ struct SchemeSettings {
     double w, T;
   };
 
-  /* one component of (w, T) from the components of v, t and e: x the Riemann
-     weight, a = 1 / rho^2, pi the viscosity, z the impedances, inv_zsum =
-     1 / (z_i + z_j), riemann = 2 / (rho_i rho_j); tr the tractions of the
-     Riemann part (reconstructed, or t itself) */
-  template <Scheme S>
-  static SPHSOLID_ALWAYS_INLINE FluxComponent flux_component(double x, double a_i, double a_j,
-                                                             double pi, double z_i, double z_j,
-                                                             double inv_zsum, double riemann,
-                                                             double v_i, double v_j, double t_i,
-                                                             double t_j, double e, double tr_i,
-                                                             double tr_j)
+  /* A component of (w, T) is linear in the pair's states,
+       w = w_vi v_i + w_vj v_j + w_dt (tr_j - tr_i)
+       T = T_ti t_i + T_tj t_j + T_ri tr_i + T_rj tr_j + T_dv (v_j - v_i) - T_e e,
+     the blend (1 - x) plain + x Riemann of the file's head written out, with
+     coefficients that belong to the pair and not to the component: computed once
+     per pair they leave 8 operations a component instead of 18.  tr: the tractions
+     of the Riemann part; without RECON they are t and its terms join T_ti, T_tj.
+     x the Riemann weight, a = 1 / rho^2, pi the viscosity, z the impedances,
+     inv_zsum = 1 / (z_i + z_j), riemann = 2 / (rho_i rho_j). */
+  struct FluxCoefficients {
+    double w_vi, w_vj, w_dt;
+    double T_ti, T_tj, T_ri, T_rj, T_dv, T_e;
+  };
+
+  template <Scheme S> static constexpr bool plain_part() { return S != Scheme::RIEMANN; }
+  template <Scheme S> static constexpr bool riemann_part()
   {
-    double w = 0.0, T = 0.0;
-    if (S != Scheme::RIEMANN) {
-      const double plain = 1.0 - x;
-      w = plain * 0.5 * (v_i + v_j);
-      T = plain * (a_i * t_i + a_j * t_j - (S == Scheme::VISCOUS ? pi * e : 0.0));
-    }
-    if (S != Scheme::NONE && S != Scheme::VISCOUS) {
-      w += x * contact_velocity(z_i, z_j, inv_zsum, v_i, v_j, tr_i, tr_j);
-      T += x * riemann * contact_traction(z_i, z_j, inv_zsum, v_i, v_j, tr_i, tr_j);
-    }
-    return {w, T};
+    return S != Scheme::NONE && S != Scheme::VISCOUS;
   }
 
-  template <Scheme S>
-  static SPHSOLID_ALWAYS_INLINE FluxComponent flux_component(double x, double a_i, double a_j,
-                                                             double pi, double z_i, double z_j,
-                                                             double inv_zsum, double riemann,
-                                                             double v_i, double v_j, double t_i,
-                                                             double t_j, double e)
+  template <Scheme S, bool RECON>
+  static SPHSOLID_ALWAYS_INLINE FluxCoefficients flux_coefficients(double x, double a_i, double a_j,
+                                                                   double pi, double z_i,
+                                                                   double z_j, double inv_zsum,
+                                                                   double riemann)
   {
-    return flux_component<S>(x, a_i, a_j, pi, z_i, z_j, inv_zsum, riemann, v_i, v_j, t_i, t_j, e,
-                             t_i, t_j);
+    // every field assigned, not `c{}`: with the value-initialised struct GCC 12 no
+    // longer vectorised the pair loop ("control flow in loop")
+    FluxCoefficients c;
+    c.T_ri = c.T_rj = c.T_e = 0.0;
+    if constexpr (!riemann_part<S>()) {
+      c.w_vi = c.w_vj = 0.5;
+      c.w_dt = c.T_dv = 0.0;
+      c.T_ti = a_i;
+      c.T_tj = a_j;
+      c.T_e = S == Scheme::VISCOUS ? pi : 0.0;
+    } else {
+      // the plain part's weight, and the Riemann part's (Parshikov's u* and t*)
+      const double half_p = plain_part<S>() ? 0.5 * (1.0 - x) : 0.0;
+      const double xz = x * inv_zsum, xzr = xz * riemann;
+      c.w_vi = half_p + xz * z_i;
+      c.w_vj = half_p + xz * z_j;
+      c.w_dt = xz;
+      c.T_dv = xzr * (z_i * z_j);
+      const double p = plain_part<S>() ? 1.0 - x : 0.0;
+      if constexpr (RECON) {
+        c.T_ti = p * a_i;
+        c.T_tj = p * a_j;
+        c.T_ri = xzr * z_j;
+        c.T_rj = xzr * z_i;
+      } else {
+        c.T_ti = p * a_i + xzr * z_j;
+        c.T_tj = p * a_j + xzr * z_i;
+      }
+    }
+    return c;
+  }
+
+  // one component from the coefficients: scalars by value, so that a loop under
+  // `omp simd` vectorises (it must not take the address of its locals)
+  template <Scheme S, bool RECON>
+  static SPHSOLID_ALWAYS_INLINE FluxComponent flux_component(const FluxCoefficients c, double v_i,
+                                                             double v_j, double t_i, double t_j,
+                                                             double e, double tr_i, double tr_j)
+  {
+    double w = c.w_vi * v_i + c.w_vj * v_j;
+    double T = 0.0;
+    if constexpr (!RECON || plain_part<S>()) T = c.T_ti * t_i + c.T_tj * t_j;
+    if constexpr (riemann_part<S>()) {
+      w += c.w_dt * (tr_j - tr_i);
+      if constexpr (RECON) T += c.T_ri * tr_i + c.T_rj * tr_j;
+      T += c.T_dv * (v_j - v_i);
+    }
+    if constexpr (S == Scheme::VISCOUS) T -= c.T_e * e;
+    return {w, T};
   }
 };
 
