@@ -304,7 +304,7 @@ def speed_rows(configs, samples, size, ranks=1):
         if b is None:
             errors = [s.error for s in samples if s.config == c and s.size == size
                       and s.ranks == ranks]
-            rows.append([c.short, "FAILED: " + (errors[-1] if errors else "not run")]
+            rows.append([c.short, ("FAILED: " + errors[-1]) if errors else "not run at this size"]
                         + ["-"] * 11)
             continue
         ref = reference.get(c.support)
@@ -467,6 +467,10 @@ def parse_args(argv):
     parser.add_argument("--kernels", nargs="+", choices=("gaussian", "wendland"),
                         default=["gaussian", "wendland"])
     parser.add_argument("--no-machdyn", action="store_true", help="skip MACHDYN (no ratios)")
+    parser.add_argument("--machdyn-sizes", nargs="+", choices=list(SIZES),
+                        help="run MACHDYN only at these sizes (default: every size), e.g. "
+                        "1e4 1e5 with --big: the 1e6 case then measures sph/solid's cost "
+                        "against size alone")
     parser.add_argument("--no-half", action="store_true",
                         help="skip the reference pair loop (hybrid with `loop half`)")
     parser.add_argument("--mpi-size", choices=list(SIZES),
@@ -497,6 +501,7 @@ def parse_args(argv):
     if args.big and "1e6" not in args.sizes:
         args.sizes.append("1e6")
     args.sizes = sorted(set(args.sizes), key=lambda s: SIZES[s])
+    args.machdyn_sizes = args.machdyn_sizes or list(args.sizes)
     args.steps = args.steps or (100 if args.quick else 200)
     args.repeats = args.repeats or (1 if args.quick else 3)
     args.mpi_size = args.mpi_size or ("1e4" if args.quick else "1e5")
@@ -561,6 +566,8 @@ def main(argv=None):
             pickle.dump(saved, fh)
 
     def measure_all(config_list, size, ranks, repeats, threads_list=(0,), into=samples):
+        if size not in args.machdyn_sizes:
+            config_list = [c for c in config_list if c.code != "MACHDYN"]
         for rep in range(repeats):
             for c in run_order(config_list):
                 for threads in threads_list:
