@@ -119,6 +119,8 @@ void PairSPHSolid::compute(int eflag, int vflag)
     for (int i = 0; i < nall; i++)
       for (int k = 0; k < HybridSensor::NSUMS; k++) sums[i][k] = 0.0;
   }
+  if (loop_full) find_uniform_pairs();
+  if ((int) batches.size() < thread_count()) batches.resize(thread_count());
   // `reconstruct`: the gradients of the present state, on owned and ghost atoms
   if (scheme.reconstructs()) gradient_pass(nlocal, nall);
 
@@ -126,8 +128,6 @@ void PairSPHSolid::compute(int eflag, int vflag)
   // `loop half` each sums into a private buffer, thread 0 into the atom arrays.
   // Per-atom virial tallies are not thread safe, so that case runs on one thread
   const int nthreads = vflag_either ? 1 : thread_count();
-  if ((int) batches.size() < nthreads) batches.resize(nthreads);
-  if (loop_full) find_uniform_pairs();
   if (nall > 0) {
     const int inum = list->inum;
     const PairSink direct{atom->f[0], state.rate[0], SPHSolidState::NRATE, vgrad[0],
@@ -394,6 +394,25 @@ void PairSPHSolid::pair_loop_full(int iifrom, int iito, const PairSink &out, Nei
       nh[k] = h_i[itype];
     }
 
+    /* j's predicted changes (reconstruct) in a scalar loop before the vectorised one:
+       reading j's 27 gradients through its index kept GCC from vectorising the loop */
+    double *__restrict npv[3] = {nb.column(NeighbourBatch::PV0), nb.column(NeighbourBatch::PV1),
+                                 nb.column(NeighbourBatch::PV2)};
+    double *__restrict npt[3] = {nb.column(NeighbourBatch::PT0), nb.column(NeighbourBatch::PT1),
+                                 nb.column(NeighbourBatch::PT2)};
+    if (R)
+      for (int k = 0; k < npad; k++) {
+        // e as the loop below computes it (the same bits)
+        const double inv_r = 1.0 / std::sqrt(nr2[k]);
+        double pv[3], pt[3];
+        ReconGradient::predicted_changes(rg + NG * nj[k], ndx[k], ndy[k], ndz[k], ndx[k] * inv_r,
+                                         ndy[k] * inv_r, ndz[k] * inv_r, pv, pt);
+        for (int a = 0; a < 3; a++) {
+          npv[a][k] = pv[a];
+          npt[a][k] = pt[a];
+        }
+      }
+
     /* i's sums, one per SIMD lane: with `omp simd reduction` GCC 12 stored each of
        the 25 sums twice per iteration (the sums spill: AVX2 has 16 registers) */
     // clang-format off
@@ -435,33 +454,22 @@ void PairSPHSolid::pair_loop_full(int iifrom, int iito, const PairSink &out, Nei
         // give them with the particles' own velocities)
         double tr_i0 = ti0, tr_i1 = ti1, tr_i2 = ti2, tr_j0 = tj0, tr_j1 = tj1, tr_j2 = tj2;
         if (R) {
-          const double *gj = rg + NG * nj[k];
           const double d0 = ndx[k], d1 = ndy[k], d2 = ndz[k];
           // predicted changes over d = x_j - x_i: velocity, then stress and traction
           const double pvi0 = ReconGradient::change(gi, GV + 0, d0, d1, d2);
           const double pvi1 = ReconGradient::change(gi, GV + 3, d0, d1, d2);
           const double pvi2 = ReconGradient::change(gi, GV + 6, d0, d1, d2);
-          const double pvj0 = ReconGradient::change(gj, GV + 0, d0, d1, d2);
-          const double pvj1 = ReconGradient::change(gj, GV + 3, d0, d1, d2);
-          const double pvj2 = ReconGradient::change(gj, GV + 6, d0, d1, d2);
           const double psi0 = ReconGradient::change(gi, GS + 0, d0, d1, d2);
           const double psi1 = ReconGradient::change(gi, GS + 3, d0, d1, d2);
           const double psi2 = ReconGradient::change(gi, GS + 6, d0, d1, d2);
           const double psi3 = ReconGradient::change(gi, GS + 9, d0, d1, d2);
           const double psi4 = ReconGradient::change(gi, GS + 12, d0, d1, d2);
           const double psi5 = ReconGradient::change(gi, GS + 15, d0, d1, d2);
-          const double psj0 = ReconGradient::change(gj, GS + 0, d0, d1, d2);
-          const double psj1 = ReconGradient::change(gj, GS + 3, d0, d1, d2);
-          const double psj2 = ReconGradient::change(gj, GS + 6, d0, d1, d2);
-          const double psj3 = ReconGradient::change(gj, GS + 9, d0, d1, d2);
-          const double psj4 = ReconGradient::change(gj, GS + 12, d0, d1, d2);
-          const double psj5 = ReconGradient::change(gj, GS + 15, d0, d1, d2);
           const double pti0 = psi0 * e0 + psi3 * e1 + psi4 * e2;
           const double pti1 = psi3 * e0 + psi1 * e1 + psi5 * e2;
           const double pti2 = psi4 * e0 + psi5 * e1 + psi2 * e2;
-          const double ptj0 = psj0 * e0 + psj3 * e1 + psj4 * e2;
-          const double ptj1 = psj3 * e0 + psj1 * e1 + psj5 * e2;
-          const double ptj2 = psj4 * e0 + psj5 * e1 + psj2 * e2;
+          const double pvj0 = npv[0][k], pvj1 = npv[1][k], pvj2 = npv[2][k];
+          const double ptj0 = npt[0][k], ptj1 = npt[1][k], ptj2 = npt[2][k];
           tr_i0 = Reconstruction::traction_left(rth, rce, rco, ti0, tj0, ai.v[0], vj0, ai.z, pti0,
                                                 pvi0);
           tr_i1 = Reconstruction::traction_left(rth, rce, rco, ti1, tj1, ai.v[1], vj1, ai.z, pti1,
@@ -934,36 +942,49 @@ void PairSPHSolid::gradient_pass(int nlocal, int nall)
   const int inum = list->inum;
   const int nthreads = loop_full ? thread_count() : 1;
   (void) nthreads;
-  // `loop full`: each atom writes only its own sums, so the atoms can be split over threads
+  if (loop_full && uniform_pairs) {
+    switch (kernel_kind) {
+      case KernelKind::GAUSSIAN:
+        gradient_sums_full<KernelKind::GAUSSIAN>(nthreads);
+        break;
+      case KernelKind::WENDLAND:
+        gradient_sums_full<KernelKind::WENDLAND>(nthreads);
+        break;
+      default:
+        gradient_sums_full<KernelKind::CUBIC>(nthreads);
+    }
+  } else {
+    // `loop full`: each atom writes only its own sums, so the atoms can be split over threads
 #if defined(_OPENMP)
 #pragma omp parallel for num_threads(nthreads) schedule(static) if (nthreads > 1)
 #endif
-  for (int ii = 0; ii < inum; ii++) {
-    const int i = list->ilist[ii];
-    const int itype = type[i];
-    if (!material(itype)) continue;
-    const int *jlist = list->firstneigh[i];
-    const int jnum = list->numneigh[i];
-    const PairAtom &ai = pa[i];
-    double *si = rgrad[i];
-    for (int jj = 0; jj < jnum; jj++) {
-      const int j = jlist[jj] & NEIGHMASK;
-      const int jtype = type[j];
-      if (coupled[itype][jtype] != COUPLED_CONTINUUM) continue;
-      const double d[3] = {x[j][0] - x[i][0], x[j][1] - x[i][1], x[j][2] - x[i][2]};
-      const double r2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
-      if (r2 >= cutsq[itype][jtype]) continue;
-      const double r = std::sqrt(r2);
-      const double e[3] = {d[0] / r, d[1] / r, d[2] / r};
-      const double g = -kernel.evaluate(r, kscale[itype * ntypes1 + jtype]).dwdr;
-      const PairAtom &aj = pa[j];
-      double dv[3], ds[6];
-      for (int c = 0; c < 3; c++) dv[c] = aj.v[c] - ai.v[c];
-      for (int c = 0; c < 6; c++) ds[c] = aj.sigma[c] - ai.sigma[c];
-      ReconGradient::accumulate(si, aj.volume * g, d, e, dv, ds);
-      // j's side (half list): the same differences and e, with i's volume
-      if (!loop_full && (newton_pair || j < nlocal))
-        ReconGradient::accumulate(rgrad[j], ai.volume * g, d, e, dv, ds);
+    for (int ii = 0; ii < inum; ii++) {
+      const int i = list->ilist[ii];
+      const int itype = type[i];
+      if (!material(itype)) continue;
+      const int *jlist = list->firstneigh[i];
+      const int jnum = list->numneigh[i];
+      const PairAtom &ai = pa[i];
+      double *si = rgrad[i];
+      for (int jj = 0; jj < jnum; jj++) {
+        const int j = jlist[jj] & NEIGHMASK;
+        const int jtype = type[j];
+        if (coupled[itype][jtype] != COUPLED_CONTINUUM) continue;
+        const double d[3] = {x[j][0] - x[i][0], x[j][1] - x[i][1], x[j][2] - x[i][2]};
+        const double r2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+        if (r2 >= cutsq[itype][jtype]) continue;
+        const double r = std::sqrt(r2);
+        const double e[3] = {d[0] / r, d[1] / r, d[2] / r};
+        const double g = -kernel.evaluate(r, kscale[itype * ntypes1 + jtype]).dwdr;
+        const PairAtom &aj = pa[j];
+        double dv[3], ds[6];
+        for (int c = 0; c < 3; c++) dv[c] = aj.v[c] - ai.v[c];
+        for (int c = 0; c < 6; c++) ds[c] = aj.sigma[c] - ai.sigma[c];
+        ReconGradient::accumulate(si, aj.volume * g, d, e, dv, ds);
+        // j's side (half list): the same differences and e, with i's volume
+        if (!loop_full && (newton_pair || j < nlocal))
+          ReconGradient::accumulate(rgrad[j], ai.volume * g, d, e, dv, ds);
+      }
     }
   }
   if (newton_pair && !loop_full) {
@@ -978,6 +999,81 @@ void PairSPHSolid::gradient_pass(int nlocal, int nall)
   }
   comm_mode = COMM_GRAD;
   comm->forward_comm(this, ReconGradient::NGRAD);
+}
+
+/* the gradient sums of `loop full` with one h for all pairs, vectorised like the pair
+   loop: the neighbours within the cutoff packed (sph_neighbour_gather.h), padded with
+   i itself at twice the support radius (g = 0 there), one sum per SIMD lane.  The
+   scalar loop above evaluated the kernel through its run-time switch and was as
+   expensive as the pair loop itself. */
+template <KernelKind K> void PairSPHSolid::gradient_sums_full(int nthreads)
+{
+  constexpr int NG = ReconGradient::NSUMS;
+  if (list->inum == 0) return;
+  const double *x0 = atom->x[0];
+  const int *type = atom->type;
+  const int ntypes1 = atom->ntypes + 1;
+  const PairAtom *pa = pair_atoms.data();
+  const SmoothingKernel kern = kernel;
+  const int inum = list->inum;
+  const int *ilist = list->ilist;
+  const int *numneigh = list->numneigh;
+  int **firstneigh = list->firstneigh;
+  (void) nthreads;
+#if defined(_OPENMP)
+#pragma omp parallel for num_threads(nthreads) schedule(static) if (nthreads > 1)
+#endif
+  for (int ii = 0; ii < inum; ii++) {
+    const int i = ilist[ii];
+    const int itype = type[i];
+    if (!material(itype)) continue;
+    NeighbourBatch &nb = batches[thread_index()];
+    const int jnum = numneigh[i];
+    nb.reserve(jnum + SIMD_PAD - 1);
+    double *__restrict ndx = nb.column(NeighbourBatch::DX);
+    double *__restrict ndy = nb.column(NeighbourBatch::DY);
+    double *__restrict ndz = nb.column(NeighbourBatch::DZ);
+    double *__restrict nr2 = nb.column(NeighbourBatch::R2);
+    long *__restrict nj = nb.j.data();
+    const double xi[3] = {x0[3 * i], x0[3 * i + 1], x0[3 * i + 2]};
+    const int n = gather_within_cutoff(firstneigh[i], jnum, NEIGHMASK, x0, xi, cutsq[itype][itype],
+                                       {ndx, ndy, ndz, nr2, nj});
+    const int npad = (n + SIMD_PAD - 1) / SIMD_PAD * SIMD_PAD;
+    const double pad_r = 2.0 * kern.support() * hpair[itype][itype];
+    for (int k = n; k < npad; k++) {
+      ndx[k] = pad_r;
+      ndy[k] = ndz[k] = 0.0;
+      nr2[k] = pad_r * pad_r;
+      nj[k] = i;
+    }
+    const SmoothingKernel::Scale ks = kscale[itype * ntypes1 + itype];
+    const double inv_h = ks.inv_h, amp = ks.amp;
+    const PairAtom ai = pa[i];
+    alignas(64) double lane[NG][SIMD_PAD] = {};
+    for (int kb = 0; kb < npad; kb += SIMD_PAD) {
+#if defined(_OPENMP)
+#pragma omp simd
+#endif
+      for (int l = 0; l < SIMD_PAD; l++) {
+        const int k = kb + l;
+        const PairAtom &aj = pa[nj[k]];
+        const double r = std::sqrt(nr2[k]);
+        const double inv_r = 1.0 / r;
+        const double g = -kern.evaluate_as<K>(r, inv_h, amp).dwdr;
+        ReconGradient::accumulate_strided(
+            &lane[0][l], SIMD_PAD, aj.volume * g, ndx[k], ndy[k], ndz[k], ndx[k] * inv_r,
+            ndy[k] * inv_r, ndz[k] * inv_r, aj.v[0] - ai.v[0], aj.v[1] - ai.v[1], aj.v[2] - ai.v[2],
+            aj.sigma[0] - ai.sigma[0], aj.sigma[1] - ai.sigma[1], aj.sigma[2] - ai.sigma[2],
+            aj.sigma[3] - ai.sigma[3], aj.sigma[4] - ai.sigma[4], aj.sigma[5] - ai.sigma[5]);
+      }
+    }
+    double *si = rgrad[i];
+    for (int c = 0; c < NG; c++) {
+      double sum = 0.0;
+      for (int l = 0; l < SIMD_PAD; l++) sum += lane[c][l];
+      si[c] = sum;
+    }
+  }
 }
 
 /* ----------------------------------------------------------------------

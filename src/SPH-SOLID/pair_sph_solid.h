@@ -116,7 +116,9 @@ class PairSPHSolid : public Pair {
   bool loop_full;    // this run
   // the neighbours of one atom within the cutoff, gathered for the vectorised loop
   struct NeighbourBatch {
-    enum { DX, DY, DZ, R2, INV_H, AMP, H, FX, FY, FZ, NCOLUMNS };
+    // PV, PT (reconstruct): the changes of j's velocity and traction over x_j - x_i
+    // that j's gradients predict
+    enum { DX, DY, DZ, R2, INV_H, AMP, H, FX, FY, FZ, PV0, PV1, PV2, PT0, PT1, PT2, NCOLUMNS };
     std::vector<double> data;    // NCOLUMNS columns of length `capacity`
     // the neighbours' atom indices, 64-bit: with 32-bit ones GCC vectorises the loop 8
     // lanes wide (two AVX2 registers per double), and its 25 sums no longer fit
@@ -153,6 +155,7 @@ class PairSPHSolid : public Pair {
   double sensor_chi(int i) const;
   void sensor_pass(int nlocal, int nall);
   void gradient_pass(int nlocal, int nall);
+  template <SPHSolid::KernelKind K> void gradient_sums_full(int nthreads);
   void read_material(int type, const std::string &file, const std::string &name);
 };
 

@@ -132,18 +132,42 @@ struct ReconGradient {
   static void accumulate(double *sums, double wv, const double *d, const double *e,
                          const double *dv, const double *dsigma)
   {
-    double we[3];
-    for (int b = 0; b < 3; b++) we[b] = wv * e[b];
-    for (int a = 0; a < 3; a++)
-      for (int b = 0; b < 3; b++) sums[GRAD_V + 3 * a + b] += dv[a] * we[b];
-    for (int c = 0; c < 6; c++)
-      for (int b = 0; b < 3; b++) sums[GRAD_S + 3 * c + b] += dsigma[c] * we[b];
-    sums[M + 0] += d[0] * we[0];
-    sums[M + 1] += d[1] * we[1];
-    sums[M + 2] += d[2] * we[2];
-    sums[M + 3] += d[0] * we[1];
-    sums[M + 4] += d[0] * we[2];
-    sums[M + 5] += d[1] * we[2];
+    accumulate_strided(sums, 1, wv, d[0], d[1], d[2], e[0], e[1], e[2], dv[0], dv[1], dv[2],
+                       dsigma[0], dsigma[1], dsigma[2], dsigma[3], dsigma[4], dsigma[5]);
+  }
+
+  // sums[first .. first + 2] += q (w e), strided
+  static SPHSOLID_RECON_INLINE void add_outer_row(double *sums, int stride, int first, double q,
+                                                  double we0, double we1, double we2)
+  {
+    sums[(first + 0) * stride] += q * we0;
+    sums[(first + 1) * stride] += q * we1;
+    sums[(first + 2) * stride] += q * we2;
+  }
+
+  /* the same with sum k at sums[k * stride] and scalars by value: the vectorised loop
+     keeps one sum per SIMD lane (stride = lanes) and must not take its locals' address */
+  static SPHSOLID_RECON_INLINE void
+  accumulate_strided(double *sums, int stride, double wv, double d0, double d1, double d2,
+                     double e0, double e1, double e2, double dv0, double dv1, double dv2,
+                     double ds0, double ds1, double ds2, double ds3, double ds4, double ds5)
+  {
+    const double we0 = wv * e0, we1 = wv * e1, we2 = wv * e2;
+    add_outer_row(sums, stride, GRAD_V + 0, dv0, we0, we1, we2);
+    add_outer_row(sums, stride, GRAD_V + 3, dv1, we0, we1, we2);
+    add_outer_row(sums, stride, GRAD_V + 6, dv2, we0, we1, we2);
+    add_outer_row(sums, stride, GRAD_S + 0, ds0, we0, we1, we2);
+    add_outer_row(sums, stride, GRAD_S + 3, ds1, we0, we1, we2);
+    add_outer_row(sums, stride, GRAD_S + 6, ds2, we0, we1, we2);
+    add_outer_row(sums, stride, GRAD_S + 9, ds3, we0, we1, we2);
+    add_outer_row(sums, stride, GRAD_S + 12, ds4, we0, we1, we2);
+    add_outer_row(sums, stride, GRAD_S + 15, ds5, we0, we1, we2);
+    sums[(M + 0) * stride] += d0 * we0;
+    sums[(M + 1) * stride] += d1 * we1;
+    sums[(M + 2) * stride] += d2 * we2;
+    sums[(M + 3) * stride] += d0 * we1;
+    sums[(M + 4) * stride] += d0 * we2;
+    sums[(M + 5) * stride] += d1 * we2;
   }
 
   /* the corrected gradients (27 values into grad) from the raw sums; dim 2:
