@@ -659,9 +659,13 @@ def report(args, machine, digest, mtime, configs, samples, mpi_configs, baseline
     mem_header = memory_header(args.sizes)
     print("memory")
     print(bl.text_table(mem_header, memory), "\n")
-    summary = headline(configs, samples, args.sizes[-1])
-    if len(args.sizes) > 1:
-        summary = headline(configs, samples, args.sizes[0]) + summary
+    # every size that has its MACHDYN peer (--machdyn-sizes may leave some out)
+    summary = [line for size in args.sizes for line in headline(configs, samples, size)]
+    for row in scaling:
+        if row[0].startswith("hybrid/") and row[-1] != "-":
+            summary.append(f"- cost against size, {row[0]}: time per particle-step "
+                           f"{' / '.join(row[1:-1])} us at {' / '.join(args.sizes)} particles, "
+                           f"spread **{row[-1]}%** (goal within 20%)")
     for row in mpi:
         if row[0] == "hybrid/gaussian" and row[4] != "-":
             summary.append(f"- MPI, hybrid/gaussian, {row[1]}: {args.ranks} ranks give "
