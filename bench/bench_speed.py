@@ -324,8 +324,8 @@ def speed_rows(configs, samples, size, ranks=1):
             fmt(b.stats.loop_time, 2),
             fmt(rate / 1e6, 3),
             fmt(b.stats.us_per_particle_step, 2),
-            fmt(ratio, 2),
-            fmt(cpu_ratio, 2),
+            fmt(ratio, 2) if ref else "-",
+            fmt(cpu_ratio, 2) if ref else "-",
             median_range(paired_wall) + " / " + median_range(paired_cpu)
             if paired_wall else "-",
             f"{fmt(pair_pct, 0)} / {fmt(modify_pct, 0)}",
@@ -351,7 +351,9 @@ def scaling_rows(configs, samples, sizes):
             cost.append(b.stats.us_per_particle_step if b else math.nan)
         spread = (max(cost) / min(cost) - 1.0) * 100.0 if all(map(math.isfinite, cost)) \
             and len(cost) > 1 else math.nan
-        rows.append([c.short] + [fmt(x, 3) for x in cost] + [fmt(spread, 0)])
+        # "-": not run at that size (--machdyn-sizes)
+        rows.append([c.short] + [fmt(x, 3) if math.isfinite(x) else "-" for x in cost]
+                    + [fmt(spread, 0) if math.isfinite(spread) else "-"])
     return rows
 
 
