@@ -289,6 +289,32 @@ constexpr int SIMD_PAD = 8;
 constexpr int SIMD_PAD = 4;
 #endif
 
+/* pads rows n .. to a whole number of SIMD registers with atom i itself at distance
+   pad_r, twice the support radius, where the kernel and its gradient are zero and so is
+   every term of the sums: the vectorised loops then run no scalar remainder (up to 3
+   pairs an atom at 3x the cost).  Returns the padded row count. */
+int PairSPHSolid::NeighbourBatch::pad_to_simd(int n, long i, double pad_r)
+{
+  const int npad = (n + SIMD_PAD - 1) / SIMD_PAD * SIMD_PAD;
+  double *dx = column(DX), *dy = column(DY), *dz = column(DZ), *r2 = column(R2);
+  for (int k = n; k < npad; k++) {
+    dx[k] = pad_r;
+    dy[k] = dz[k] = 0.0;
+    r2[k] = pad_r * pad_r;
+    j[k] = i;
+  }
+  return npad;
+}
+
+// the sums kept one per SIMD lane, added up
+static void sum_lanes(const double (*lane)[SIMD_PAD], int nsum, double *sum)
+{
+  for (int c = 0; c < nsum; c++) {
+    sum[c] = 0.0;
+    for (int l = 0; l < SIMD_PAD; l++) sum[c] += lane[c][l];
+  }
+}
+
 /* `loop full`: atom i's side of the pair equations (sph_contact.h) for all its
    neighbours j.  First the neighbours within the cutoff are gathered into nb,
    then one loop without branches over them, which the compiler vectorises;
@@ -379,16 +405,8 @@ void PairSPHSolid::pair_loop_full(int iifrom, int iito, const PairSink &out, Nei
     const int n = uniform ? gather_within_cutoff(jlist, jnum, NEIGHMASK, x0, xi, uniform_cutsq,
                                                  {ndx, ndy, ndz, nr2, nj})
                           : gather();
-    /* padded to whole SIMD registers with i itself at twice the support radius, where
-       the kernel and its gradient are zero and so is every term of the sums: the loop
-       below then runs no scalar remainder (up to 3 pairs an atom at 3x the cost) */
-    const int npad = (n + SIMD_PAD - 1) / SIMD_PAD * SIMD_PAD;
-    const double pad_r = 2.0 * kern.support() * h_i[itype];
+    const int npad = nb.pad_to_simd(n, i, 2.0 * kern.support() * h_i[itype]);
     for (int k = n; k < npad; k++) {
-      ndx[k] = pad_r;
-      ndy[k] = ndz[k] = 0.0;
-      nr2[k] = pad_r * pad_r;
-      nj[k] = i;
       ninv_h[k] = kscale_i[itype].inv_h;
       namp[k] = kscale_i[itype].amp;
       nh[k] = h_i[itype];
@@ -547,10 +565,7 @@ void PairSPHSolid::pair_loop_full(int iifrom, int iito, const PairSink &out, Nei
       }
     }
     double sum[NSUM];
-    for (int c = 0; c < NSUM; c++) {
-      sum[c] = 0.0;
-      for (int l = 0; l < SIMD_PAD; l++) sum[c] += lane[c][l];
-    }
+    sum_lanes(lane, NSUM, sum);
     double *fi = out.f + 3 * i;
     for (int d = 0; d < 3; d++) fi[d] += sum[F0 + d];
     double *ri = out.rate + out.rate_stride * i;
@@ -1002,8 +1017,8 @@ void PairSPHSolid::gradient_pass(int nlocal, int nall)
 }
 
 /* the gradient sums of `loop full` with one h for all pairs, vectorised like the pair
-   loop: the neighbours within the cutoff packed (sph_neighbour_gather.h), padded with
-   i itself at twice the support radius (g = 0 there), one sum per SIMD lane.  The
+   loop: the neighbours within the cutoff packed (sph_neighbour_gather.h), padded
+   (NeighbourBatch::pad_to_simd), one sum per SIMD lane.  The
    scalar loop above evaluated the kernel through its run-time switch and was as
    expensive as the pair loop itself. */
 template <KernelKind K> void PairSPHSolid::gradient_sums_full(int nthreads)
@@ -1038,14 +1053,7 @@ template <KernelKind K> void PairSPHSolid::gradient_sums_full(int nthreads)
     const double xi[3] = {x0[3 * i], x0[3 * i + 1], x0[3 * i + 2]};
     const int n = gather_within_cutoff(firstneigh[i], jnum, NEIGHMASK, x0, xi, cutsq[itype][itype],
                                        {ndx, ndy, ndz, nr2, nj});
-    const int npad = (n + SIMD_PAD - 1) / SIMD_PAD * SIMD_PAD;
-    const double pad_r = 2.0 * kern.support() * hpair[itype][itype];
-    for (int k = n; k < npad; k++) {
-      ndx[k] = pad_r;
-      ndy[k] = ndz[k] = 0.0;
-      nr2[k] = pad_r * pad_r;
-      nj[k] = i;
-    }
+    const int npad = nb.pad_to_simd(n, i, 2.0 * kern.support() * hpair[itype][itype]);
     const SmoothingKernel::Scale ks = kscale[itype * ntypes1 + itype];
     const double inv_h = ks.inv_h, amp = ks.amp;
     const PairAtom ai = pa[i];
@@ -1067,12 +1075,7 @@ template <KernelKind K> void PairSPHSolid::gradient_sums_full(int nthreads)
             aj.sigma[3] - ai.sigma[3], aj.sigma[4] - ai.sigma[4], aj.sigma[5] - ai.sigma[5]);
       }
     }
-    double *si = rgrad[i];
-    for (int c = 0; c < NG; c++) {
-      double sum = 0.0;
-      for (int l = 0; l < SIMD_PAD; l++) sum += lane[c][l];
-      si[c] = sum;
-    }
+    sum_lanes(lane, NG, rgrad[i]);
   }
 }
 

@@ -127,6 +127,7 @@ class PairSPHSolid : public Pair {
     bool uniform_filled = false;    // the h columns hold the h of uniform_pairs
     void reserve(int n);
     double *column(int c) { return data.data() + (size_t) c * capacity; }
+    int pad_to_simd(int n, long i, double pad_r);
   };
   std::vector<NeighbourBatch> batches;    // one per thread
   // every pair of types a continuum with the same h: the full loop looks up no types
