@@ -342,18 +342,29 @@ SPEED_HEADER = [
 ]
 
 
+def spread_percent(values):
+    """largest over smallest - 1, in %; nan unless every value was measured"""
+    if len(values) < 2 or not all(map(math.isfinite, values)):
+        return math.nan
+    return (max(values) / min(values) - 1.0) * 100.0
+
+
 def scaling_rows(configs, samples, sizes):
+    """per config: us per particle-step at each size and their spread, then the same
+    per neighbour in the support (mean of start and end): the free surfaces of the
+    blocks hold a larger share of the particles at 1e4, and those have fewer neighbours"""
     rows = []
     for c in configs:
-        cost = []
+        cost, per_nb = [], []
         for size in sizes:
             b = best([s for s in samples if s.config == c and s.size == size and s.ranks == 1])
-            cost.append(b.stats.us_per_particle_step if b else math.nan)
-        spread = (max(cost) / min(cost) - 1.0) * 100.0 if all(map(math.isfinite, cost)) \
-            and len(cost) > 1 else math.nan
+            us = b.stats.us_per_particle_step if b else math.nan
+            cost.append(us)
+            per_nb.append(1000.0 * us / (0.5 * (b.neigh_start + b.neigh_end)) if b else math.nan)
         # "-": not run at that size (--machdyn-sizes)
-        rows.append([c.short] + [fmt(x, 3) if math.isfinite(x) else "-" for x in cost]
-                    + [fmt(spread, 0) if math.isfinite(spread) else "-"])
+        cells = lambda xs, d: [fmt(x, d) if math.isfinite(x) else "-" for x in xs]
+        rows.append([c.short] + cells(cost, 3) + cells([spread_percent(cost)], 0)
+                    + cells(per_nb, 2) + cells([spread_percent(per_nb)], 0))
     return rows
 
 
@@ -641,7 +652,8 @@ def report(args, machine, digest, mtime, configs, samples, mpi_configs, baseline
         print(bl.text_table(SPEED_HEADER, rows), "\n")
         out += [f"### {title}", "", bl.markdown_table(SPEED_HEADER, rows), ""]
     scaling = scaling_rows(configs, samples, args.sizes) if len(args.sizes) > 1 else []
-    scaling_header = ["config"] + [f"us/particle-step {s}" for s in args.sizes] + ["spread %"]
+    scaling_header = (["config"] + [f"us/particle-step {s}" for s in args.sizes] + ["spread %"]
+                      + [f"ns/neighbour {s}" for s in args.sizes] + ["spread % per neighbour"])
     if scaling:
         print("cost against size")
         print(bl.text_table(scaling_header, scaling), "\n")
@@ -663,11 +675,14 @@ def report(args, machine, digest, mtime, configs, samples, mpi_configs, baseline
     print(bl.text_table(mem_header, memory), "\n")
     # every size that has its MACHDYN peer (--machdyn-sizes may leave some out)
     summary = [line for size in args.sizes for line in headline(configs, samples, size)]
+    nsize = len(args.sizes)
     for row in scaling:
-        if row[0].startswith("hybrid/") and row[-1] != "-":
+        if row[0].startswith("hybrid/") and row[nsize + 1] != "-":
             summary.append(f"- cost against size, {row[0]}: time per particle-step "
-                           f"{' / '.join(row[1:-1])} us at {' / '.join(args.sizes)} particles, "
-                           f"spread **{row[-1]}%** (goal within 20%)")
+                           f"{' / '.join(row[1:nsize + 1])} us at {' / '.join(args.sizes)} "
+                           f"particles, spread **{row[nsize + 1]}%** (goal within 20%); per "
+                           f"neighbour in the support {' / '.join(row[nsize + 2:-1])} ns, "
+                           f"spread {row[-1]}%")
     for row in mpi:
         if row[0] == "hybrid/gaussian" and row[4] != "-":
             summary.append(f"- MPI, hybrid/gaussian, {row[1]}: {args.ranks} ranks give "
@@ -803,7 +818,10 @@ def write_doc(args, machine, digest, mtime, speed_tables, scaling_header, scalin
     if scaling:
         lines += ["### Cost against size (1 rank)", "",
                   "Time per particle-step; `spread` = largest over smallest - 1 (goal: within "
-                  "20%).", "", bl.markdown_table(scaling_header, scaling), ""]
+                  "20%).  `ns/neighbour`: the same over the mean neighbours in the support "
+                  "(`nb in support`, mean of start and end): the blocks' free surfaces, where "
+                  "particles have fewer neighbours, hold a larger share of the particles in the "
+                  "smaller blocks.", "", bl.markdown_table(scaling_header, scaling), ""]
     if mpi:
         lines += [f"## MPI: 1 against {args.ranks} ranks", "",
                   f"`{rel(args.mpirun)} -np {args.ranks}`, processor grid chosen by LAMMPS.  "

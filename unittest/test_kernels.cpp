@@ -1,9 +1,11 @@
 /* ----------------------------------------------------------------------
    SPH-SOLID: elastic-plastic SPH for LAMMPS.  GPL-2.0, see LICENSE.
 
-   Unit tests of the smoothing kernels (sph_kernel.h).
+   Unit tests of the smoothing kernels (sph_kernel.h) and of the helpers of the
+   vectorised pair loop (sph_neighbour_gather.h, sph_huge_pages.h).
 ------------------------------------------------------------------------- */
 
+#include "sph_huge_pages.h"
 #include "sph_kernel.h"
 #include "sph_neighbour_gather.h"
 
@@ -13,7 +15,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
+#include <fstream>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -467,4 +472,67 @@ TEST(NeighbourGather, LastAtomOfTheArray)
   EXPECT_EQ(got.j[2], 0);
   EXPECT_EQ(got.dy[0], 0.6);
   EXPECT_EQ(got.r2[1], 0.25);
+}
+
+namespace {
+
+// the record size and alignment of the pair loop's PairAtom
+struct alignas(64) Record {
+  double v[16];
+};
+
+// VmFlags of the mapping of this process that holds address p ("" if none)
+std::string vm_flags_of(const void *p)
+{
+  std::ifstream smaps("/proc/self/smaps");
+  const auto a = reinterpret_cast<std::uintptr_t>(p);
+  std::string line;
+  bool inside = false;
+  while (std::getline(smaps, line)) {
+    unsigned long lo = 0, hi = 0;
+    if (std::sscanf(line.c_str(), "%lx-%lx ", &lo, &hi) == 2 && line.find('-') < 17) {
+      inside = (a >= lo && a < hi);
+    } else if (inside && line.rfind("VmFlags:", 0) == 0) {
+      return line.substr(8);
+    }
+  }
+  return "";
+}
+
+}    // namespace
+
+TEST(HugePageAllocator, SmallArraysAreOrdinaryAndAligned)
+{
+  std::vector<Record, HugePageAllocator<Record>> small(1000);
+  EXPECT_FALSE(HugePageAllocator<Record>::on_huge_pages(small.capacity()));
+  EXPECT_EQ(reinterpret_cast<std::uintptr_t>(small.data()) % alignof(Record), 0u);
+}
+
+TEST(HugePageAllocator, LargeArraysStartOnAHugePageAndAreAdvised)
+{
+  // 1e5 records of 128 bytes: a 1e5-atom run's PairAtom array
+  std::vector<Record, HugePageAllocator<Record>> big;
+  big.resize(100000);
+  ASSERT_TRUE(HugePageAllocator<Record>::on_huge_pages(big.capacity()));
+  EXPECT_EQ(reinterpret_cast<std::uintptr_t>(big.data()) % HUGE_PAGE_BYTES, 0u);
+  EXPECT_EQ(HugePageAllocator<Record>::rounded_bytes(100000) % HUGE_PAGE_BYTES, 0u);
+  EXPECT_GE(HugePageAllocator<Record>::rounded_bytes(100000), 100000 * sizeof(Record));
+
+  // growing keeps the contents, as for any vector
+  for (std::size_t i = 0; i < big.size(); i++) big[i].v[0] = (double) i;
+  big.resize(300000);
+  EXPECT_EQ(reinterpret_cast<std::uintptr_t>(big.data()) % HUGE_PAGE_BYTES, 0u);
+  EXPECT_EQ(big[99999].v[0], 99999.0);
+
+#if defined(__linux__)
+  // the kernel marks a range advised MADV_HUGEPAGE with "hg"; without THP support
+  // in the kernel there is nothing to advise
+  if (!std::ifstream("/sys/kernel/mm/transparent_hugepage/enabled"))
+    GTEST_SKIP() << "no transparent huge pages in this kernel";
+  std::istringstream flags(vm_flags_of(big.data()));
+  std::vector<std::string> words;
+  for (std::string w; flags >> w;) words.push_back(w);
+  EXPECT_NE(std::find(words.begin(), words.end(), "hg"), words.end())
+      << "VmFlags:" << vm_flags_of(big.data());
+#endif
 }

@@ -956,7 +956,6 @@ void PairSPHSolid::gradient_pass(int nlocal, int nall)
   const PairAtom *pa = pair_atoms.data();
   const int inum = list->inum;
   const int nthreads = loop_full ? thread_count() : 1;
-  (void) nthreads;
   if (loop_full && uniform_pairs) {
     switch (kernel_kind) {
       case KernelKind::GAUSSIAN:

@@ -8,6 +8,7 @@
 #include "pair.h"
 
 #include "sph_contact.h"
+#include "sph_huge_pages.h"
 #include "sph_hybrid_sensor.h"
 #include "sph_kernel.h"
 #include "sph_material.h"
@@ -83,7 +84,8 @@ class PairSPHSolid : public Pair {
   SPHSolidState::Arrays state;
   int comm_mode;    // what the next forward or reverse communication carries
 
-  std::vector<PairAtom> pair_atoms;
+  // read in neighbour order: on huge pages where the array is large (sph_huge_pages.h)
+  std::vector<PairAtom, SPHSolid::HugePageAllocator<PairAtom>> pair_atoms;
 
   // per-atom scratch, owned + ghost atoms, sized to atom->nmax
   int nmax;
