@@ -3,12 +3,14 @@
 
    An allocator for the large per-atom array that the pair loop reads in neighbour
    order (the packed PairAtom records).  Those reads jump across the few lattice planes
-   that one kernel support spans; at 1e6 atoms that is some 2000 pages of 4 KiB, more
-   than the second-level TLB of a core holds, so most neighbour reads paid a page walk.
-   Large arrays are therefore placed on 2 MiB boundaries and advised as transparent huge
-   pages (Linux madvise, honoured where THP is `always` or `madvise`; elsewhere the
-   advice is ignored and the array is an ordinary one).  Unit-tested in
-   unittest/test_kernels.cpp (HugePageAllocator).
+   that one kernel support spans; on a wide target (10^4 atoms a plane) that is some
+   2000 pages of 4 KiB, about what the second-level TLB of a core holds.  Large arrays
+   are therefore placed on 2 MiB boundaries and advised as transparent huge pages
+   (Linux madvise, honoured where THP is `always` or `madvise`; elsewhere the advice is
+   ignored and the array is an ordinary one).  Measured: 7% less time per particle-step
+   on a periodic 100^3 lattice, no change on the 2 x 79^3 blocks of the benchmark
+   (bench/performance_notes.md).  Unit-tested in unittest/test_kernels.cpp
+   (HugePageAllocator).
 ------------------------------------------------------------------------- */
 
 #ifndef SPHSOLID_HUGE_PAGES_H
