@@ -342,6 +342,11 @@ SPEED_HEADER = [
 ]
 
 
+def fmt_measured(value, digits):
+    """fmt, with "-" for a configuration not run at that size (--machdyn-sizes)"""
+    return fmt(value, digits) if math.isfinite(value) else "-"
+
+
 def spread_percent(values):
     """largest over smallest - 1, in %; nan unless every value was measured"""
     if len(values) < 2 or not all(map(math.isfinite, values)):
@@ -361,10 +366,10 @@ def scaling_rows(configs, samples, sizes):
             us = b.stats.us_per_particle_step if b else math.nan
             cost.append(us)
             per_nb.append(1000.0 * us / (0.5 * (b.neigh_start + b.neigh_end)) if b else math.nan)
-        # "-": not run at that size (--machdyn-sizes)
-        cells = lambda xs, d: [fmt(x, d) if math.isfinite(x) else "-" for x in xs]
-        rows.append([c.short] + cells(cost, 3) + cells([spread_percent(cost)], 0)
-                    + cells(per_nb, 2) + cells([spread_percent(per_nb)], 0))
+        rows.append([c.short] + [fmt_measured(x, 3) for x in cost]
+                    + [fmt_measured(spread_percent(cost), 0)]
+                    + [fmt_measured(x, 2) for x in per_nb]
+                    + [fmt_measured(spread_percent(per_nb), 0)])
     return rows
 
 

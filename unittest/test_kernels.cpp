@@ -490,7 +490,9 @@ std::string vm_flags_of(const void *p)
   bool inside = false;
   while (std::getline(smaps, line)) {
     unsigned long lo = 0, hi = 0;
-    if (std::sscanf(line.c_str(), "%lx-%lx ", &lo, &hi) == 2 && line.find('-') < 17) {
+    // a mapping's first line starts "lo-hi perms ..."; its field lines ("Size:  4 kB")
+    // do not parse as two hex numbers
+    if (std::sscanf(line.c_str(), "%lx-%lx ", &lo, &hi) == 2) {
       inside = (a >= lo && a < hi);
     } else if (inside && line.rfind("VmFlags:", 0) == 0) {
       return line.substr(8);
