@@ -4,6 +4,8 @@
     .venv/bin/python bench/bench_speed.py            # 1e4 and 1e5 particles, ~40 min
     .venv/bin/python bench/bench_speed.py --quick    # 1e4 only, 1 repeat, ~1 min
     .venv/bin/python bench/bench_speed.py --big      # adds 1e6 particles (hours)
+    .venv/bin/python bench/bench_speed.py --bulk     # adds the cost against size without
+                                                     # free surfaces (periodic box)
 
 Two aluminium cubes (al6061_t6: rho 2703, K 67.55 GPa, G 25.90 GPa, Y 276 MPa) meet at a
 200 m/s closing speed (bench/block_geometry.lmp).  Every configuration runs the same
@@ -21,7 +23,10 @@ load on the shared machine hits all configurations alike) and the best is kept. 
 particle-steps per second from LAMMPS's loop time, the ratio to MACHDYN at the same
 neighbour count, neighbours within the kernel support per particle, peak RSS per particle
 (and above a no-SPH LAMMPS baseline with the same atoms and neighbour list), and 1 against
-2 MPI ranks.  The tables are printed and written to doc/performance.md (--quick: to
+2 MPI ranks.  With --bulk, sph/solid's cost against size is also measured in a periodic
+box that the two cubes fill (bulk = 1 of block_geometry.lmp): there every particle has
+the bulk lattice's neighbours at every size, while the free surfaces of the blocks give a
+larger share of particles with fewer neighbours the smaller the blocks.  The tables are printed and written to doc/performance.md (--quick: to
 bench/results/performance-quick.md, unless --doc is given).  Exit status 1 if any run
 failed.
 """
@@ -104,13 +109,14 @@ class Sample:
     command: list = field(default_factory=list)
     round: int = -1    # measurement round (repeat index)
     threads: int = 0    # 0: the plain style; n: -sf omp -pk omp n
+    bulk: bool = False    # the periodic box without free surfaces (block_geometry.lmp)
 
 
 def atoms_of(size):
     return 2 * SIZES[size] ** 3
 
 
-def block_command(args, config, size, steps):
+def block_command(args, config, size, steps, bulk=False):
     if config.code == "MACHDYN":
         command = [args.lmp, "-in", bl.BENCH_DIR / "in.block_machdyn",
                    "-var", "support", repr(config.support), "-var", "q1", repr(MACHDYN_Q1)]
@@ -121,19 +127,21 @@ def block_command(args, config, size, steps):
                    "-var", "support", repr(KERNELS[config.kernel][1]),
                    "-var", "potentials", bl.REPO / "potentials"]
     command += ["-var", "n", str(SIZES[size]), "-var", "dt", repr(DT), "-var", "steps",
-                str(steps), "-var", "bench_dir", bl.BENCH_DIR, "-log", "none", "-nocite"]
+                str(steps), "-var", "bench_dir", bl.BENCH_DIR, "-var", "bulk", str(int(bulk)),
+                "-log", "none", "-nocite"]
     return [str(c) for c in command]
 
 
-def measure(args, env, config, size, ranks, steps, threads=0):
-    """One run; threads > 0: the OpenMP variant (-sf omp -pk omp threads)."""
-    command = block_command(args, config, size, steps)
+def measure(args, env, config, size, ranks, steps, threads=0, bulk=False):
+    """One run; threads > 0: the OpenMP variant (-sf omp -pk omp threads); bulk: the
+    periodic box"""
+    command = block_command(args, config, size, steps, bulk)
     if threads > 0:
         command += ["-sf", "omp", "-pk", "omp", str(threads)]
         env = dict(env, OMP_NUM_THREADS=str(threads))
     if ranks > 1:
         command = [str(args.mpirun), "-np", str(ranks)] + command
-    sample = Sample(config, size, ranks, command=command, threads=threads)
+    sample = Sample(config, size, ranks, command=command, threads=threads, bulk=bulk)
     try:
         done = bl.run(command, cwd=args.workdir, env=env)
     except OSError as exc:
@@ -498,6 +506,9 @@ def parse_args(argv):
     parser.add_argument("--threads", type=int, default=2,
                         help="OpenMP threads compared with 1, sph/solid/omp (2)")
     parser.add_argument("--no-omp", action="store_true", help="skip the OpenMP comparison")
+    parser.add_argument("--bulk", action="store_true",
+                        help="also the cost against size of sph/solid in a periodic box "
+                        "without free surfaces")
     parser.add_argument("--no-profile", action="store_true",
                         help="skip the perf profile of hybrid/gaussian")
     parser.add_argument("--lmp", type=Path, default=bl.DEFAULT_LMP)
@@ -571,7 +582,7 @@ def main(argv=None):
                     for k in args.kernels]
     samples = []
     saved = dict(machine=machine, digest=digest, mtime=mtime, configs=configs, samples=samples,
-                 mpi_configs=[], omp_samples=[], baselines={}, baseline_errors=[],
+                 mpi_configs=[], omp_samples=[], bulk_samples=[], baselines={}, baseline_errors=[],
                  profile_rows=None,
                  profile_error="skipped", started=started, argv=sys.argv[1:],
                  commit=bl.git_state(),
@@ -583,13 +594,14 @@ def main(argv=None):
         with open(args.workdir / pickle_name(args), "wb") as fh:
             pickle.dump(saved, fh)
 
-    def measure_all(config_list, size, ranks, repeats, threads_list=(0,), into=samples):
+    def measure_all(config_list, size, ranks, repeats, threads_list=(0,), into=samples,
+                    bulk=False):
         if size not in args.machdyn_sizes:
             config_list = [c for c in config_list if c.code != "MACHDYN"]
         for rep in range(repeats):
             for c in run_order(config_list):
                 for threads in threads_list:
-                    s = measure(args, env, c, size, ranks, args.steps, threads)
+                    s = measure(args, env, c, size, ranks, args.steps, threads, bulk)
                     s.round = rep
                     into.append(s)
                     report_sample(s, size, ranks, rep, repeats)
@@ -598,7 +610,8 @@ def main(argv=None):
         what = (f"{s.stats.particle_steps_per_s / 1e6:.3f} M particle-steps/s, "
                 f"nb {s.neigh_start:.1f}/{s.neigh_end:.1f}, "
                 f"RSS {s.maxrss_kb / 1024:.0f} MB" if s.ok else "FAILED " + s.error)
-        tag = f"x{ranks}" + (f" omp {s.threads}" if s.threads else "")
+        tag = f"x{ranks}" + (f" omp {s.threads}" if s.threads else "") + (
+            " bulk" if s.bulk else "")
         print(f"  [{size} {tag} rep {rep + 1}/{repeats}] {s.config.short:22s} {what}",
               flush=True)
         save()
@@ -626,6 +639,15 @@ def main(argv=None):
             measure_all(omp_configs, args.mpi_size, 1, args.repeats,
                         threads_list=(1, args.threads), into=omp_samples)
 
+    bulk_samples = saved["bulk_samples"]
+    if args.bulk:
+        bulk_configs = [c for c in configs if c.code == "sph/solid" and c.loop == "full"
+                        and c.scheme == "hybrid"]
+        for size in args.sizes:
+            print(f"\n== {size}: periodic box without free surfaces (bulk), 1 rank",
+                  flush=True)
+            measure_all(bulk_configs, size, 1, args.repeats, into=bulk_samples, bulk=True)
+
     print("\n== memory baselines (no SPH)", flush=True)
     baselines, baseline_errors = measure_baselines(args, env, args.sizes, supports_of(configs))
 
@@ -642,7 +664,7 @@ def main(argv=None):
 
 def report(args, machine, digest, mtime, configs, samples, mpi_configs, baselines,
            baseline_errors, profile_rows, profile_error, started, elapsed, argv, run_args,
-           commit, omp_samples=()):
+           commit, omp_samples=(), bulk_samples=()):
     """Print the tables and write the doc (also from saved samples: --report-only)."""
     for key, value in run_args.items():
         setattr(args, key, value)
@@ -662,6 +684,13 @@ def report(args, machine, digest, mtime, configs, samples, mpi_configs, baseline
     if scaling:
         print("cost against size")
         print(bl.text_table(scaling_header, scaling), "\n")
+    bulk_configs = list(dict.fromkeys(s.config for s in bulk_samples))
+    bulk = (scaling_rows(bulk_configs, bulk_samples, args.sizes)
+            if bulk_samples and len(args.sizes) > 1 else [])
+    if bulk:
+        print("cost against size, periodic box without free surfaces (bulk)")
+        print(bl.text_table(scaling_header, bulk), "\n")
+    args.bulk_table = bulk
     mpi = mpi_rows(mpi_configs, samples, args.mpi_size, args.ranks) if mpi_configs else []
     mpi_header = ["config", "size", "1 rank M p-s/s", f"{args.ranks} ranks M p-s/s",
                   "speed-up", "efficiency %"]
@@ -688,6 +717,12 @@ def report(args, machine, digest, mtime, configs, samples, mpi_configs, baseline
                            f"particles, spread **{row[nsize + 1]}%** (goal within 20%); per "
                            f"neighbour in the support {' / '.join(row[nsize + 2:-1])} ns, "
                            f"spread {row[-1]}%")
+    for row in bulk:
+        if row[nsize + 1] != "-":
+            summary.append(f"- cost against size without free surfaces (periodic box), "
+                           f"{row[0]}: {' / '.join(row[1:nsize + 1])} us per particle-step, "
+                           f"spread **{row[nsize + 1]}%** (goal within 20%); per neighbour "
+                           f"{' / '.join(row[nsize + 2:-1])} ns, spread {row[-1]}%")
     for row in mpi:
         if row[0] == "hybrid/gaussian" and row[4] != "-":
             summary.append(f"- MPI, hybrid/gaussian, {row[1]}: {args.ranks} ranks give "
@@ -827,6 +862,16 @@ def write_doc(args, machine, digest, mtime, speed_tables, scaling_header, scalin
                   "(`nb in support`, mean of start and end): the blocks' free surfaces, where "
                   "particles have fewer neighbours, hold a larger share of the particles in the "
                   "smaller blocks.", "", bl.markdown_table(scaling_header, scaling), ""]
+    bulk = getattr(args, "bulk_table", [])
+    if bulk:
+        lines += ["### Cost against size without free surfaces (1 rank)", "",
+                  "The same two cubes in a periodic box that they fill (`-var bulk 1`, "
+                  "`bench/block_geometry.lmp`): they meet at z = 0 and pull apart at the "
+                  "periodic face, and every particle has the neighbours of the bulk lattice "
+                  "(92 within 3 dx, 80 within 2.6 dx) at every size.  This separates the "
+                  "code's cost against size from the geometry's: in the free-surface blocks "
+                  "above, the mean neighbour count itself grows with the size.  Columns as "
+                  "in the table above.", "", bl.markdown_table(scaling_header, bulk), ""]
     if mpi:
         lines += [f"## MPI: 1 against {args.ranks} ranks", "",
                   f"`{rel(args.mpirun)} -np {args.ranks}`, processor grid chosen by LAMMPS.  "
