@@ -183,12 +183,13 @@ def paired_ratios(samples, config, peer, size, ranks=1):
     return wall, cpu
 
 
-def median_range(values):
+def median_range(values, digits=2):
     if not values:
         return "-"
     v = sorted(values)
     mid = v[len(v) // 2] if len(v) % 2 else 0.5 * (v[len(v) // 2 - 1] + v[len(v) // 2])
-    return f"{mid:.2f} ({v[0]:.2f}-{v[-1]:.2f})" if len(v) > 1 else f"{mid:.2f}"
+    return (f"{mid:.{digits}f} ({v[0]:.{digits}f}-{v[-1]:.{digits}f})" if len(v) > 1
+            else f"{mid:.{digits}f}")
 
 
 def run_order(configs):
@@ -362,10 +363,27 @@ def spread_percent(values):
     return (max(values) / min(values) - 1.0) * 100.0
 
 
+def round_spreads(samples, config, sizes):
+    """per round, the spread of us per particle-step over the sizes, from the runs of
+    that round only (the sizes take turns within a round, so they saw about the same
+    speed of the machine)"""
+    spreads = []
+    for r in sorted({s.round for s in samples if s.config == config} - {-1}):
+        cost = []
+        for size in sizes:
+            run = [s for s in samples if s.config == config and s.size == size
+                   and s.ranks == 1 and s.ok and s.round == r]
+            cost.append(run[0].stats.us_per_particle_step if run else math.nan)
+        if all(map(math.isfinite, cost)):
+            spreads.append(spread_percent(cost))
+    return spreads
+
+
 def scaling_rows(configs, samples, sizes):
-    """per config: us per particle-step at each size and their spread, then the same
-    per neighbour in the support (mean of start and end): the free surfaces of the
-    blocks hold a larger share of the particles at 1e4, and those have fewer neighbours"""
+    """per config: us per particle-step at each size and their spread, the spread within
+    each round, then the cost per neighbour in the support (mean of start and end): the
+    free surfaces of the blocks hold a larger share of the particles at 1e4, and those
+    have fewer neighbours"""
     rows = []
     for c in configs:
         cost, per_nb = [], []
@@ -374,8 +392,10 @@ def scaling_rows(configs, samples, sizes):
             us = b.stats.us_per_particle_step if b else math.nan
             cost.append(us)
             per_nb.append(1000.0 * us / (0.5 * (b.neigh_start + b.neigh_end)) if b else math.nan)
+        per_round = round_spreads(samples, c, sizes)
         rows.append([c.short] + [fmt_measured(x, 3) for x in cost]
                     + [fmt_measured(spread_percent(cost), 0)]
+                    + [median_range(per_round, 0) if per_round else "-"]
                     + [fmt_measured(x, 2) for x in per_nb]
                     + [fmt_measured(spread_percent(per_nb), 0)])
     return rows
@@ -594,17 +614,17 @@ def main(argv=None):
         with open(args.workdir / pickle_name(args), "wb") as fh:
             pickle.dump(saved, fh)
 
-    def measure_all(config_list, size, ranks, repeats, threads_list=(0,), into=samples,
+    def measure_all(config_list, size, ranks, rounds, threads_list=(0,), into=samples,
                     bulk=False):
         if size not in args.machdyn_sizes:
             config_list = [c for c in config_list if c.code != "MACHDYN"]
-        for rep in range(repeats):
+        for rep in rounds:
             for c in run_order(config_list):
                 for threads in threads_list:
                     s = measure(args, env, c, size, ranks, args.steps, threads, bulk)
                     s.round = rep
                     into.append(s)
-                    report_sample(s, size, ranks, rep, repeats)
+                    report_sample(s, size, ranks, rep, args.repeats)
 
     def report_sample(s, size, ranks, rep, repeats):
         what = (f"{s.stats.particle_steps_per_s / 1e6:.3f} M particle-steps/s, "
@@ -616,9 +636,14 @@ def main(argv=None):
               flush=True)
         save()
 
-    for size in args.sizes:
-        print(f"\n== {size} particles ({atoms_of(size)}), 1 rank", flush=True)
-        measure_all(configs, size, 1, args.repeats)
+    # the sizes take turns within each round: the speed of the shared machine drifts over
+    # minutes, and sizes measured one after the other would carry that drift into the
+    # cost against size
+    for rep in range(args.repeats):
+        for size in args.sizes:
+            print(f"\n== {size} particles ({atoms_of(size)}), 1 rank, round {rep + 1}",
+                  flush=True)
+            measure_all(configs, size, 1, [rep])
 
     mpi_configs = []
     if not args.no_mpi:
@@ -626,9 +651,9 @@ def main(argv=None):
                                                    machdyn_config(3.0))]
         if args.mpi_size not in args.sizes:
             print(f"\n== {args.mpi_size}: 1 rank for the MPI comparison", flush=True)
-            measure_all(mpi_configs, args.mpi_size, 1, args.repeats)
+            measure_all(mpi_configs, args.mpi_size, 1, range(args.repeats))
         print(f"\n== {args.mpi_size}: {args.ranks} MPI ranks", flush=True)
-        measure_all(mpi_configs, args.mpi_size, args.ranks, args.repeats)
+        measure_all(mpi_configs, args.mpi_size, args.ranks, range(args.repeats))
 
     omp_samples = saved["omp_samples"]
     if not args.no_omp:
@@ -636,17 +661,18 @@ def main(argv=None):
         if omp_configs:
             print(f"\n== {args.mpi_size}: OpenMP, sph/solid/omp with 1 and {args.threads} "
                   "threads", flush=True)
-            measure_all(omp_configs, args.mpi_size, 1, args.repeats,
+            measure_all(omp_configs, args.mpi_size, 1, range(args.repeats),
                         threads_list=(1, args.threads), into=omp_samples)
 
     bulk_samples = saved["bulk_samples"]
     if args.bulk:
         bulk_configs = [c for c in configs if c.code == "sph/solid" and c.loop == "full"
                         and c.scheme == "hybrid"]
-        for size in args.sizes:
-            print(f"\n== {size}: periodic box without free surfaces (bulk), 1 rank",
-                  flush=True)
-            measure_all(bulk_configs, size, 1, args.repeats, into=bulk_samples, bulk=True)
+        for rep in range(args.repeats):
+            for size in args.sizes:
+                print(f"\n== {size}: periodic box without free surfaces (bulk), 1 rank, "
+                      f"round {rep + 1}", flush=True)
+                measure_all(bulk_configs, size, 1, [rep], into=bulk_samples, bulk=True)
 
     print("\n== memory baselines (no SPH)", flush=True)
     baselines, baseline_errors = measure_baselines(args, env, args.sizes, supports_of(configs))
@@ -680,6 +706,7 @@ def report(args, machine, digest, mtime, configs, samples, mpi_configs, baseline
         out += [f"### {title}", "", bl.markdown_table(SPEED_HEADER, rows), ""]
     scaling = scaling_rows(configs, samples, args.sizes) if len(args.sizes) > 1 else []
     scaling_header = (["config"] + [f"us/particle-step {s}" for s in args.sizes] + ["spread %"]
+                      + ["spread % within a round, median (range)"]
                       + [f"ns/neighbour {s}" for s in args.sizes] + ["spread % per neighbour"])
     if scaling:
         print("cost against size")
@@ -715,14 +742,14 @@ def report(args, machine, digest, mtime, configs, samples, mpi_configs, baseline
             summary.append(f"- cost against size, {row[0]}: time per particle-step "
                            f"{' / '.join(row[1:nsize + 1])} us at {' / '.join(args.sizes)} "
                            f"particles, spread **{row[nsize + 1]}%** (goal within 20%); per "
-                           f"neighbour in the support {' / '.join(row[nsize + 2:-1])} ns, "
-                           f"spread {row[-1]}%")
+                           f"neighbour in the support "
+                           f"{' / '.join(row[nsize + 3:-1])} ns, spread {row[-1]}%")
     for row in bulk:
         if row[nsize + 1] != "-":
             summary.append(f"- cost against size without free surfaces (periodic box), "
                            f"{row[0]}: {' / '.join(row[1:nsize + 1])} us per particle-step, "
                            f"spread **{row[nsize + 1]}%** (goal within 20%); per neighbour "
-                           f"{' / '.join(row[nsize + 2:-1])} ns, spread {row[-1]}%")
+                           f"{' / '.join(row[nsize + 3:-1])} ns, spread {row[-1]}%")
     for row in mpi:
         if row[0] == "hybrid/gaussian" and row[4] != "-":
             summary.append(f"- MPI, hybrid/gaussian, {row[1]}: {args.ranks} ranks give "
@@ -857,8 +884,10 @@ def write_doc(args, machine, digest, mtime, speed_tables, scaling_header, scalin
     ]
     if scaling:
         lines += ["### Cost against size (1 rank)", "",
-                  "Time per particle-step; `spread` = largest over smallest - 1 (goal: within "
-                  "20%).  `ns/neighbour`: the same over the mean neighbours in the support "
+                  "Time per particle-step, best of the rounds; `spread` = largest over "
+                  "smallest - 1 (goal: within 20%).  The sizes take turns within each round "
+                  "of measurements; `within a round`: the spread of the runs of one round, "
+                  "which saw about the same speed of the shared machine.  `ns/neighbour`: the same over the mean neighbours in the support "
                   "(`nb in support`, mean of start and end): the blocks' free surfaces, where "
                   "particles have fewer neighbours, hold a larger share of the particles in the "
                   "smaller blocks.", "", bl.markdown_table(scaling_header, scaling), ""]
