@@ -32,6 +32,7 @@ failed.
 """
 
 import argparse
+import concurrent.futures
 import datetime
 import math
 import pickle
@@ -110,6 +111,7 @@ class Sample:
     round: int = -1    # measurement round (repeat index)
     threads: int = 0    # 0: the plain style; n: -sf omp -pk omp n
     bulk: bool = False    # the periodic box without free surfaces (block_geometry.lmp)
+    copies: int = 1    # n > 1: one of n independent 1-rank runs started at once
 
 
 def atoms_of(size):
@@ -158,6 +160,18 @@ def measure(args, env, config, size, ranks, steps, threads=0, bulk=False):
     sample.neigh_end = markers.get("neigh_end", math.nan)
     sample.ok = True
     return sample
+
+
+def measure_copies(args, env, config, size, copies, steps):
+    """copies independent 1-rank runs at the same time: what the machine's cores give
+    one job each, the ceiling of an MPI speed-up on this machine (shared caches, memory
+    bandwidth and clock boost included)"""
+    with concurrent.futures.ThreadPoolExecutor(copies) as pool:
+        runs = list(pool.map(lambda _: measure(args, env, config, size, 1, steps),
+                             range(copies)))
+    for s in runs:
+        s.copies = copies
+    return runs
 
 
 def best(samples):
@@ -402,16 +416,30 @@ def scaling_rows(configs, samples, sizes):
 
 
 def mpi_rows(configs, samples, size, ranks):
+    """1 rank, `ranks` ranks and `ranks` independent 1-rank copies at once, run back to
+    back in each round: the speed-up best against best, per round, and the copies'
+    summed rate over one rank alone (the most the machine's cores give this job)"""
     rows = []
     for c in configs:
-        one = best([s for s in samples if s.config == c and s.size == size and s.ranks == 1])
-        many = best([s for s in samples if s.config == c and s.size == size
-                     and s.ranks == ranks])
+        mine = [s for s in samples if s.config == c and s.size == size and s.ok]
+        alone = [s for s in mine if s.ranks == 1 and s.copies == 1]
+        one, many = best(alone), best([s for s in mine if s.ranks == ranks])
         if one is None or many is None:
-            rows.append([c.short, size, "FAILED", "-", "-", "-"])
+            rows.append([c.short, size, "FAILED", "-", "-", "-", "-", "-"])
             continue
         r1, rn = one.stats.particle_steps_per_s, many.stats.particle_steps_per_s
+        paired, ceiling = [], []
+        for r in sorted({s.round for s in mine} - {-1}):
+            a = [s for s in alone if s.round == r]
+            n = [s for s in mine if s.ranks == ranks and s.round == r]
+            copies = [s for s in mine if s.copies == ranks and s.round == r]
+            if a and n:
+                paired.append(n[0].stats.particle_steps_per_s / a[0].stats.particle_steps_per_s)
+            if a and len(copies) == ranks:
+                ceiling.append(sum(s.stats.particle_steps_per_s for s in copies)
+                               / a[0].stats.particle_steps_per_s)
         rows.append([c.short, size, fmt(r1 / 1e6, 3), fmt(rn / 1e6, 3), fmt(rn / r1, 2),
+                     median_range(paired), median_range(ceiling),
                      fmt(100.0 * rn / r1 / ranks, 0)])
     return rows
 
@@ -602,7 +630,8 @@ def main(argv=None):
                     for k in args.kernels]
     samples = []
     saved = dict(machine=machine, digest=digest, mtime=mtime, configs=configs, samples=samples,
-                 mpi_configs=[], omp_samples=[], bulk_samples=[], baselines={}, baseline_errors=[],
+                 mpi_configs=[], mpi_samples=[], omp_samples=[], bulk_samples=[],
+                 baselines={}, baseline_errors=[],
                  profile_rows=None,
                  profile_error="skipped", started=started, argv=sys.argv[1:],
                  commit=bl.git_state(),
@@ -631,7 +660,7 @@ def main(argv=None):
                 f"nb {s.neigh_start:.1f}/{s.neigh_end:.1f}, "
                 f"RSS {s.maxrss_kb / 1024:.0f} MB" if s.ok else "FAILED " + s.error)
         tag = f"x{ranks}" + (f" omp {s.threads}" if s.threads else "") + (
-            " bulk" if s.bulk else "")
+            " bulk" if s.bulk else "") + (f" copy of {s.copies}" if s.copies > 1 else "")
         print(f"  [{size} {tag} rep {rep + 1}/{repeats}] {s.config.short:22s} {what}",
               flush=True)
         save()
@@ -646,14 +675,23 @@ def main(argv=None):
             measure_all(configs, size, 1, [rep])
 
     mpi_configs = []
+    mpi_samples = saved["mpi_samples"]
     if not args.no_mpi:
         mpi_configs = [c for c in configs if c in (sph_config("hybrid", "gaussian"),
                                                    machdyn_config(3.0))]
-        if args.mpi_size not in args.sizes:
-            print(f"\n== {args.mpi_size}: 1 rank for the MPI comparison", flush=True)
-            measure_all(mpi_configs, args.mpi_size, 1, range(args.repeats))
-        print(f"\n== {args.mpi_size}: {args.ranks} MPI ranks", flush=True)
-        measure_all(mpi_configs, args.mpi_size, args.ranks, range(args.repeats))
+        # per round and config, back to back: 1 rank, the ranks, and as many independent
+        # 1-rank copies at once, so that the three saw about the same machine
+        print(f"\n== {args.mpi_size}: 1 rank, {args.ranks} MPI ranks, {args.ranks} 1-rank "
+              "copies at once", flush=True)
+        for rep in range(args.repeats):
+            for c in run_order(mpi_configs):
+                for s in ([measure(args, env, c, args.mpi_size, 1, args.steps),
+                           measure(args, env, c, args.mpi_size, args.ranks, args.steps)]
+                          + measure_copies(args, env, c, args.mpi_size, args.ranks,
+                                           args.steps)):
+                    s.round = rep
+                    mpi_samples.append(s)
+                    report_sample(s, args.mpi_size, s.ranks, rep, args.repeats)
 
     omp_samples = saved["omp_samples"]
     if not args.no_omp:
@@ -690,7 +728,7 @@ def main(argv=None):
 
 def report(args, machine, digest, mtime, configs, samples, mpi_configs, baselines,
            baseline_errors, profile_rows, profile_error, started, elapsed, argv, run_args,
-           commit, omp_samples=(), bulk_samples=()):
+           commit, omp_samples=(), bulk_samples=(), mpi_samples=()):
     """Print the tables and write the doc (also from saved samples: --report-only)."""
     for key, value in run_args.items():
         setattr(args, key, value)
@@ -718,9 +756,12 @@ def report(args, machine, digest, mtime, configs, samples, mpi_configs, baseline
         print("cost against size, periodic box without free surfaces (bulk)")
         print(bl.text_table(scaling_header, bulk), "\n")
     args.bulk_table = bulk
-    mpi = mpi_rows(mpi_configs, samples, args.mpi_size, args.ranks) if mpi_configs else []
+    # (samples saved before the MPI phase had its own runs: those of the size scan)
+    mpi = mpi_rows(mpi_configs, mpi_samples or samples, args.mpi_size,
+                   args.ranks) if mpi_configs else []
     mpi_header = ["config", "size", "1 rank M p-s/s", f"{args.ranks} ranks M p-s/s",
-                  "speed-up", "efficiency %"]
+                  "speed-up", "speed-up per round, median (range)",
+                  f"{args.ranks} 1-rank copies at once over 1 alone, median (range)", "efficiency %"]
     if mpi:
         print("MPI")
         print(bl.text_table(mpi_header, mpi), "\n")
@@ -753,7 +794,9 @@ def report(args, machine, digest, mtime, configs, samples, mpi_configs, baseline
     for row in mpi:
         if row[0] == "hybrid/gaussian" and row[4] != "-":
             summary.append(f"- MPI, hybrid/gaussian, {row[1]}: {args.ranks} ranks give "
-                           f"**{row[4]}x** one rank (goal >= 1.85x)")
+                           f"**{row[4]}x** one rank (goal >= 1.85x; per round {row[5]}); "
+                           f"{args.ranks} independent 1-rank runs at once give {row[6]}x one "
+                           "alone: what this machine's cores deliver on the job")
     for row in omp:
         if row[-2] != "-":
             summary.append(f"- OpenMP, hybrid/gaussian, {row[1]}: sph/solid/omp with "
@@ -904,7 +947,12 @@ def write_doc(args, machine, digest, mtime, speed_tables, scaling_header, scalin
     if mpi:
         lines += [f"## MPI: 1 against {args.ranks} ranks", "",
                   f"`{rel(args.mpirun)} -np {args.ranks}`, processor grid chosen by LAMMPS.  "
-                  "Speed-up = particle-steps/s with the ranks over one rank (best of each).",
+                  "Speed-up = particle-steps/s with the ranks over one rank (best of each).  "
+                  "In each round the 1-rank run, the MPI run and as many independent 1-rank "
+                  "runs started at once follow each other; `copies at once`: their summed "
+                  "particle-steps/s over the 1-rank run of the round, i.e. the speed-up that "
+                  "the machine's cores, sharing caches, memory bandwidth and clock boost, "
+                  "allow this job with no communication at all.",
                   "", bl.markdown_table(mpi_header, mpi), ""]
     lines += ["## Memory", "", bl.markdown_table(mem_header, memory), ""]
     if baselines:
