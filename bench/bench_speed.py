@@ -26,7 +26,8 @@ neighbour count, neighbours within the kernel support per particle, peak RSS per
 2 MPI ranks.  With --bulk, sph/solid's cost against size is also measured in a periodic
 box that the two cubes fill (bulk = 1 of block_geometry.lmp): there every particle has
 the bulk lattice's neighbours at every size, while the free surfaces of the blocks give a
-larger share of particles with fewer neighbours the smaller the blocks.  The tables are printed and written to doc/performance.md (--quick: to
+larger share of particles with fewer neighbours the smaller the blocks.  The tables are
+printed and written to doc/performance.md (--quick: to
 bench/results/performance-quick.md, unless --doc is given).  Exit status 1 if any run
 failed.
 """
@@ -665,14 +666,17 @@ def main(argv=None):
               flush=True)
         save()
 
-    # the sizes take turns within each round: the speed of the shared machine drifts over
-    # minutes, and sizes measured one after the other would carry that drift into the
-    # cost against size
-    for rep in range(args.repeats):
-        for size in args.sizes:
-            print(f"\n== {size} particles ({atoms_of(size)}), 1 rank, round {rep + 1}",
-                  flush=True)
-            measure_all(configs, size, 1, [rep])
+    def scan_sizes(config_list, what, into=samples, bulk=False):
+        # the sizes take turns within each round: the speed of the shared machine drifts
+        # over minutes, and sizes measured one after the other would carry that drift
+        # into the cost against size
+        for rep in range(args.repeats):
+            for size in args.sizes:
+                print(f"\n== {size} particles ({atoms_of(size)}), {what}, round {rep + 1}",
+                      flush=True)
+                measure_all(config_list, size, 1, [rep], into=into, bulk=bulk)
+
+    scan_sizes(configs, "1 rank")
 
     mpi_configs = []
     mpi_samples = saved["mpi_samples"]
@@ -706,11 +710,8 @@ def main(argv=None):
     if args.bulk:
         bulk_configs = [c for c in configs if c.code == "sph/solid" and c.loop == "full"
                         and c.scheme == "hybrid"]
-        for rep in range(args.repeats):
-            for size in args.sizes:
-                print(f"\n== {size}: periodic box without free surfaces (bulk), 1 rank, "
-                      f"round {rep + 1}", flush=True)
-                measure_all(bulk_configs, size, 1, [rep], into=bulk_samples, bulk=True)
+        scan_sizes(bulk_configs, "periodic box without free surfaces (bulk), 1 rank",
+                   into=bulk_samples, bulk=True)
 
     print("\n== memory baselines (no SPH)", flush=True)
     baselines, baseline_errors = measure_baselines(args, env, args.sizes, supports_of(configs))
@@ -756,12 +757,13 @@ def report(args, machine, digest, mtime, configs, samples, mpi_configs, baseline
         print("cost against size, periodic box without free surfaces (bulk)")
         print(bl.text_table(scaling_header, bulk), "\n")
     args.bulk_table = bulk
-    # (samples saved before the MPI phase had its own runs: those of the size scan)
+    # pickles from before the MPI phase had its own runs keep its 1-rank runs in samples
     mpi = mpi_rows(mpi_configs, mpi_samples or samples, args.mpi_size,
                    args.ranks) if mpi_configs else []
     mpi_header = ["config", "size", "1 rank M p-s/s", f"{args.ranks} ranks M p-s/s",
                   "speed-up", "speed-up per round, median (range)",
-                  f"{args.ranks} 1-rank copies at once over 1 alone, median (range)", "efficiency %"]
+                  f"{args.ranks} 1-rank copies at once over 1 alone, median (range)",
+                  "efficiency %"]
     if mpi:
         print("MPI")
         print(bl.text_table(mpi_header, mpi), "\n")
@@ -930,7 +932,8 @@ def write_doc(args, machine, digest, mtime, speed_tables, scaling_header, scalin
                   "Time per particle-step, best of the rounds; `spread` = largest over "
                   "smallest - 1 (goal: within 20%).  The sizes take turns within each round "
                   "of measurements; `within a round`: the spread of the runs of one round, "
-                  "which saw about the same speed of the shared machine.  `ns/neighbour`: the same over the mean neighbours in the support "
+                  "which saw about the same speed of the shared machine.  `ns/neighbour`: the "
+                  "same over the mean neighbours in the support "
                   "(`nb in support`, mean of start and end): the blocks' free surfaces, where "
                   "particles have fewer neighbours, hold a larger share of the particles in the "
                   "smaller blocks.", "", bl.markdown_table(scaling_header, scaling), ""]
