@@ -416,17 +416,28 @@ def scaling_rows(configs, samples, sizes):
     return rows
 
 
+def decomposition_cost(stats):
+    """What LAMMPS's own timers of one MPI run say the decomposition costs, whatever the
+    speed of the shared machine: the Comm share of the loop (ghost updates, and the wait
+    of the faster rank), and the slowest rank's Pair time over the mean (load imbalance)"""
+    comm = stats.sections.get("Comm", math.nan)
+    pair, pair_max = stats.sections.get("Pair", math.nan), getattr(
+        stats, "sections_max", {}).get("Pair", math.nan)
+    return 100.0 * comm / stats.loop_time, 100.0 * (pair_max / pair - 1.0)
+
+
 def mpi_rows(configs, samples, size, ranks):
     """1 rank, `ranks` ranks and `ranks` independent 1-rank copies at once, run back to
     back in each round: the speed-up best against best, per round, and the copies'
-    summed rate over one rank alone (the most the machine's cores give this job)"""
+    summed rate over one rank alone (the most the machine's cores give this job); and
+    the decomposition's cost by LAMMPS's timers of the MPI runs"""
     rows = []
     for c in configs:
         mine = [s for s in samples if s.config == c and s.size == size and s.ok]
         alone = [s for s in mine if s.ranks == 1 and s.copies == 1]
         one, many = best(alone), best([s for s in mine if s.ranks == ranks])
         if one is None or many is None:
-            rows.append([c.short, size, "FAILED", "-", "-", "-", "-", "-"])
+            rows.append([c.short, size, "FAILED"] + ["-"] * 7)
             continue
         r1, rn = one.stats.particle_steps_per_s, many.stats.particle_steps_per_s
         paired, ceiling = [], []
@@ -439,25 +450,38 @@ def mpi_rows(configs, samples, size, ranks):
             if a and len(copies) == ranks:
                 ceiling.append(sum(s.stats.particle_steps_per_s for s in copies)
                                / a[0].stats.particle_steps_per_s)
+        costs = [decomposition_cost(s.stats) for s in mine if s.ranks == ranks]
+        comm = [x for x, _ in costs if math.isfinite(x)]
+        imbalance = [y for _, y in costs if math.isfinite(y)]
         rows.append([c.short, size, fmt(r1 / 1e6, 3), fmt(rn / 1e6, 3), fmt(rn / r1, 2),
                      median_range(paired), median_range(ceiling),
-                     fmt(100.0 * rn / r1 / ranks, 0)])
+                     fmt(100.0 * rn / r1 / ranks, 0), median_range(comm, 1),
+                     median_range(imbalance, 1)])
     return rows
 
 
 def omp_rows(samples, omp_samples, size, threads):
+    """sph/solid/omp with 1 and `threads` threads, run back to back in each round: the
+    speed-up best against best and per round"""
     c = sph_config("hybrid", "gaussian")
     plain = best([s for s in samples if s.config == c and s.size == size and s.ranks == 1])
-    one = best([s for s in omp_samples if s.config == c and s.size == size and s.threads == 1])
-    many = best([s for s in omp_samples if s.config == c and s.size == size
-                 and s.threads == threads])
+    mine = [s for s in omp_samples if s.config == c and s.size == size and s.ok]
+    one = best([s for s in mine if s.threads == 1])
+    many = best([s for s in mine if s.threads == threads])
     header = ["config", "size", "sph/solid M p-s/s", "sph/solid/omp 1 thread",
-              f"sph/solid/omp {threads} threads", "speed-up vs 1 thread", "vs sph/solid"]
+              f"sph/solid/omp {threads} threads", "speed-up vs 1 thread",
+              "speed-up per round, median (range)", "vs sph/solid"]
     if one is None or many is None:
-        return [[c.short, size, "-", "-", "-", "-", "-"]], header
+        return [[c.short, size] + ["-"] * 6], header
     rate = lambda s: s.stats.particle_steps_per_s if s else math.nan    # noqa: E731
+    paired = []
+    for r in sorted({s.round for s in mine} - {-1}):
+        a = [s for s in mine if s.threads == 1 and s.round == r]
+        n = [s for s in mine if s.threads == threads and s.round == r]
+        if a and n:
+            paired.append(rate(n[0]) / rate(a[0]))
     return [[c.short, size, fmt(rate(plain) / 1e6, 3), fmt(rate(one) / 1e6, 3),
-             fmt(rate(many) / 1e6, 3), fmt(rate(many) / rate(one), 2),
+             fmt(rate(many) / 1e6, 3), fmt(rate(many) / rate(one), 2), median_range(paired),
              fmt(rate(many) / rate(plain), 2)]], header
 
 
@@ -552,6 +576,9 @@ def parse_args(argv):
                         help="size of the 1 vs 2 rank comparison (default 1e5; --quick 1e4)")
     parser.add_argument("--ranks", type=int, default=2, help="MPI ranks compared with 1 (2)")
     parser.add_argument("--no-mpi", action="store_true", help="skip the MPI comparison")
+    parser.add_argument("--mpi-repeats", type=int,
+                        help="rounds of the MPI and of the OpenMP comparison (default 5; "
+                        "--quick 1): a round is short, and the machine's speed drifts")
     parser.add_argument("--threads", type=int, default=2,
                         help="OpenMP threads compared with 1, sph/solid/omp (2)")
     parser.add_argument("--no-omp", action="store_true", help="skip the OpenMP comparison")
@@ -583,6 +610,7 @@ def parse_args(argv):
     args.steps = args.steps or (100 if args.quick else 200)
     args.repeats = args.repeats or (1 if args.quick else 3)
     args.mpi_size = args.mpi_size or ("1e4" if args.quick else "1e5")
+    args.mpi_repeats = args.mpi_repeats or (1 if args.quick else 5)
     if args.doc is None:
         args.doc = (bl.BENCH_DIR / "results" / "performance-quick.md" if args.quick
                     else bl.REPO / "doc" / "performance.md")
@@ -637,7 +665,8 @@ def main(argv=None):
                  profile_error="skipped", started=started, argv=sys.argv[1:],
                  commit=bl.git_state(),
                  run_args={k: getattr(args, k) for k in ("sizes", "steps", "repeats",
-                                                         "mpi_size", "ranks", "threads")})
+                                                         "mpi_size", "ranks", "threads",
+                                                         "mpi_repeats")})
 
     def save():
         saved["elapsed"] = datetime.datetime.now() - started
@@ -645,7 +674,7 @@ def main(argv=None):
             pickle.dump(saved, fh)
 
     def measure_all(config_list, size, ranks, rounds, threads_list=(0,), into=samples,
-                    bulk=False):
+                    bulk=False, repeats=args.repeats):
         if size not in args.machdyn_sizes:
             config_list = [c for c in config_list if c.code != "MACHDYN"]
         for rep in rounds:
@@ -654,7 +683,7 @@ def main(argv=None):
                     s = measure(args, env, c, size, ranks, args.steps, threads, bulk)
                     s.round = rep
                     into.append(s)
-                    report_sample(s, size, ranks, rep, args.repeats)
+                    report_sample(s, size, ranks, rep, repeats)
 
     def report_sample(s, size, ranks, rep, repeats):
         what = (f"{s.stats.particle_steps_per_s / 1e6:.3f} M particle-steps/s, "
@@ -687,7 +716,7 @@ def main(argv=None):
         # 1-rank copies at once, so that the three saw about the same machine
         print(f"\n== {args.mpi_size}: 1 rank, {args.ranks} MPI ranks, {args.ranks} 1-rank "
               "copies at once", flush=True)
-        for rep in range(args.repeats):
+        for rep in range(args.mpi_repeats):
             for c in run_order(mpi_configs):
                 for s in ([measure(args, env, c, args.mpi_size, 1, args.steps),
                            measure(args, env, c, args.mpi_size, args.ranks, args.steps)]
@@ -695,7 +724,7 @@ def main(argv=None):
                                            args.steps)):
                     s.round = rep
                     mpi_samples.append(s)
-                    report_sample(s, args.mpi_size, s.ranks, rep, args.repeats)
+                    report_sample(s, args.mpi_size, s.ranks, rep, args.mpi_repeats)
 
     omp_samples = saved["omp_samples"]
     if not args.no_omp:
@@ -703,8 +732,9 @@ def main(argv=None):
         if omp_configs:
             print(f"\n== {args.mpi_size}: OpenMP, sph/solid/omp with 1 and {args.threads} "
                   "threads", flush=True)
-            measure_all(omp_configs, args.mpi_size, 1, range(args.repeats),
-                        threads_list=(1, args.threads), into=omp_samples)
+            measure_all(omp_configs, args.mpi_size, 1, range(args.mpi_repeats),
+                        threads_list=(1, args.threads), into=omp_samples,
+                        repeats=args.mpi_repeats)
 
     bulk_samples = saved["bulk_samples"]
     if args.bulk:
@@ -763,7 +793,8 @@ def report(args, machine, digest, mtime, configs, samples, mpi_configs, baseline
     mpi_header = ["config", "size", "1 rank M p-s/s", f"{args.ranks} ranks M p-s/s",
                   "speed-up", "speed-up per round, median (range)",
                   f"{args.ranks} 1-rank copies at once over 1 alone, median (range)",
-                  "efficiency %"]
+                  "efficiency %", f"{args.ranks} ranks: Comm % of loop, median (range)",
+                  f"{args.ranks} ranks: Pair slowest rank over mean - 1, %, median (range)"]
     if mpi:
         print("MPI")
         print(bl.text_table(mpi_header, mpi), "\n")
@@ -798,12 +829,15 @@ def report(args, machine, digest, mtime, configs, samples, mpi_configs, baseline
             summary.append(f"- MPI, hybrid/gaussian, {row[1]}: {args.ranks} ranks give "
                            f"**{row[4]}x** one rank (goal >= 1.85x; per round {row[5]}); "
                            f"{args.ranks} independent 1-rank runs at once give {row[6]}x one "
-                           "alone: what this machine's cores deliver on the job")
+                           "alone: what this machine's cores deliver on the job; by LAMMPS's "
+                           f"timers the decomposition costs Comm {row[8]}% of the loop and a "
+                           f"Pair imbalance of {row[9]}%")
     for row in omp:
-        if row[-2] != "-":
+        if row[5] != "-":
             summary.append(f"- OpenMP, hybrid/gaussian, {row[1]}: sph/solid/omp with "
-                           f"{run_args.get('threads', 2)} threads gives **{row[-2]}x** one "
-                           f"thread (goal >= 1.7x; {row[-1]}x the plain style)")
+                           f"{run_args.get('threads', 2)} threads gives **{row[5]}x** one "
+                           f"thread (goal >= 1.7x; per round {row[6]}; {row[7]}x the plain "
+                           "style)")
     print("\n".join(summary))
 
     failures = [s for s in samples if not s.ok]
@@ -955,7 +989,13 @@ def write_doc(args, machine, digest, mtime, speed_tables, scaling_header, scalin
                   "runs started at once follow each other; `copies at once`: their summed "
                   "particle-steps/s over the 1-rank run of the round, i.e. the speed-up that "
                   "the machine's cores, sharing caches, memory bandwidth and clock boost, "
-                  "allow this job with no communication at all.",
+                  "allow this job with no communication at all.  The last two columns are "
+                  "LAMMPS's own timers of the MPI runs (`MPI task timing breakdown`), which "
+                  "the machine's drifting speed moves much less than it moves a ratio of two "
+                  "runs: the Comm section's share of the loop (ghost updates, plus the wait "
+                  "of the faster rank at them) and the slowest rank's Pair time over the "
+                  "ranks' mean.  Rounds: "
+                  f"{getattr(args, 'mpi_repeats', args.repeats)}.",
                   "", bl.markdown_table(mpi_header, mpi), ""]
     lines += ["## Memory", "", bl.markdown_table(mem_header, memory), ""]
     if baselines:
@@ -979,7 +1019,9 @@ def write_doc(args, machine, digest, mtime, speed_tables, scaling_header, scalin
     if omp:
         lines += ["## OpenMP", "",
                   "`pair_style sph/solid/omp` through `-sf omp -pk omp N` (OMP_NUM_THREADS = N), "
-                  "1 MPI rank, best of the repeats; the plain style's number is from the "
+                  "1 MPI rank; the two thread counts run back to back in each round "
+                  f"({getattr(args, 'mpi_repeats', args.repeats)} rounds); speed-up "
+                  "best against best and per round; the plain style's number is from the "
                   "main table.", "", bl.markdown_table(omp_header, omp), ""]
     else:
         lines += ["## OpenMP", "", "Not measured in this invocation (`--no-omp`).", ""]

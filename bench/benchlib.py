@@ -15,7 +15,7 @@ import re
 import shutil
 import subprocess
 import time
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 
 BENCH_DIR = Path(__file__).resolve().parent
@@ -173,6 +173,7 @@ class RunStats:
     steps: int
     atoms: int
     sections: dict    # section -> average seconds
+    sections_max: dict = field(default_factory=dict)    # section -> slowest rank's seconds
     nlocal: float = math.nan
     nghost: float = math.nan
     neighs: float = math.nan    # average pair-list entries per rank
@@ -236,6 +237,8 @@ def parse_runs(output):
             try:
                 current.sections[m.group(1)] = float(fields[1] if len(fields) > 1 and fields[1]
                                                      else fields[0])
+                if len(fields) > 2 and fields[2]:
+                    current.sections_max[m.group(1)] = float(fields[2])
             except ValueError:
                 pass
             continue
