@@ -15,6 +15,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <ostream>
@@ -227,6 +228,48 @@ TEST(ConservationCfl, PlasticObliqueImpact)
   std::printf("[ MEASURED ] cfl 0.3: dt at start %.6e, at end %.6e (h/cL = %.6e)\n", dt0,
               lmp.timestep(), c.h() / CL);
   EXPECT_NE(lmp.timestep(), dt0) << "dt never changed";
+}
+
+/* ---------------------------------------------------------------------- */
+/* a frozen block (outside the fix group) that other fixes drive, a piston or a rigid
+   penetrator: with `cfl` its neighbours must not see it move by more than C smoothing
+   lengths in one step, h / |V|.  Before, the CFL minimum covered the group only, and a
+   rigid rod driven at 10 km/s into soil (examples/bolide-soil, source rod) moved 1.25 dx
+   per step and stopped the run at step 70 on a non-positive density. */
+
+TEST(ConservationCfl, DrivenFrozenBlockLimitsTheTimestep)
+{
+  Config c;
+  c.dimension = 2;
+  c.nblock = 20;
+  c.speed = 0.0;
+  c.material = "al6061_t6";
+  c.cfl = 0.3;
+  Lammps lmp;
+  lmp.commands(setup_commands(c));
+  lmp.commands(
+      {"unfix integrate", "fix integrate left sph/solid cfl 0.3", "compute tleft left sph/solid"});
+  lmp.command("run 0");
+  // at rest the frozen block does not limit it: the group's own estimate
+  const double dt_rest = lmp.timestep();
+  EXPECT_NEAR(dt_rest, 0.3 * lmp.global("tleft", 7), 1e-12 * dt_rest);
+
+  const double vdrive = 2.0 * CL;    // h / vdrive is below h / (c_L + |v|) of the group
+  char velocity[96];
+  std::snprintf(velocity, sizeof(velocity), "velocity right set 0 %.17g 0 units box", -vdrive);
+  lmp.commands({velocity, "fix drive right nve", "fix hold right setforce 0.0 0.0 0.0"});
+  lmp.command("run 0");
+  EXPECT_NEAR(lmp.timestep(), 0.3 * c.h() / vdrive, 1e-12 * lmp.timestep());
+
+  // the piston drives a strong shock into the block (particle speed 2 c_L): the step
+  // follows the faster of the two limits and the run stays finite (`check yes`)
+  lmp.command("run 10");
+  const double dt_group = 0.3 * lmp.global("tleft", 7);
+  EXPECT_NEAR(lmp.timestep(), std::min(dt_group, 0.3 * c.h() / vdrive), 1e-12 * lmp.timestep());
+  EXPECT_GT(max_abs(lmp.gather("d_sph_rho", 1), RHO0), 0.1 * RHO0) << "no shock";
+  std::printf("[ MEASURED ] driven frozen block at 2 c_L: dt %.6e (at rest %.6e, group "
+              "estimate %.6e)\n",
+              lmp.timestep(), dt_rest, dt_group);
 }
 
 /* ---------------------------------------------------------------------- */

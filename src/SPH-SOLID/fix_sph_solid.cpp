@@ -32,6 +32,7 @@
 #include "output.h"
 #include "update.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -433,13 +434,15 @@ void FixSPHSolid::check_state()
 }
 
 /* ----------------------------------------------------------------------
-   the CFL timestep over the group, on every rank
+   the CFL timestep over the group, and the crossing time of the frozen SPH
+   atoms that move, on every rank
 ------------------------------------------------------------------------- */
 
 double FixSPHSolid::cfl_timestep()
 {
   state.fetch(atom);
-  const double local = pair->local_cfl_timestep(groupbit);
+  const double local =
+      std::min(pair->local_cfl_timestep(groupbit), pair->local_frozen_crossing_time(groupbit));
   double global;
   MPI_Allreduce(&local, &global, 1, MPI_DOUBLE, MPI_MIN, world);
   return global;

@@ -1157,6 +1157,22 @@ double PairSPHSolid::local_cfl_timestep(int groupbit) const
   return dtmin;
 }
 
+// a frozen atom carries no wave, so its sound speed does not enter; what limits the step
+// is that its neighbours see it move by at most a smoothing length
+double PairSPHSolid::local_frozen_crossing_time(int groupbit) const
+{
+  double dtmin = BIG;
+  const int *type = atom->type;
+  const int *mask = atom->mask;
+  double **v = atom->v;
+  for (int i = 0; i < atom->nlocal; i++) {
+    if ((mask[i] & groupbit) || !material(type[i])) continue;
+    const double speed = std::sqrt(v[i][0] * v[i][0] + v[i][1] * v[i][1] + v[i][2] * v[i][2]);
+    if (speed > 0.0) dtmin = std::min(dtmin, htype[type[i]] / speed);
+  }
+  return dtmin;
+}
+
 /* ---------------------------------------------------------------------- */
 
 void PairSPHSolid::allocate()

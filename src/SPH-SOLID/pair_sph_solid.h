@@ -47,6 +47,9 @@ class PairSPHSolid : public Pair {
   bool axisymmetric() const { return rz; }
   // smallest h / (c_L + |v|) over the local atoms of a group; BIG if there are none
   double local_cfl_timestep(int groupbit) const;
+  // smallest h / |v| over the local SPH atoms outside a group (frozen atoms that another
+  // fix moves: a driven wall, a piston, a rigid penetrator); BIG if none moves
+  double local_frozen_crossing_time(int groupbit) const;
   // threads for per-atom loops: those of `package omp` for the /omp style, else 1
   int thread_count() const;
 
