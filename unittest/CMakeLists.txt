@@ -278,4 +278,15 @@ add_test(NAME BolideSoilExample.AsIssued10000
                  --outdir ${CMAKE_CURRENT_BINARY_DIR}/bolide_soil_issued_10000)
 set_tests_properties(BolideSoilExample.AsIssued10000 PROPERTIES
   DISABLED TRUE TIMEOUT 300 LABELS "python;lammps;example;bolide")
+# The Mach cone itself, with a source that keeps its speed (run.py --mode rod):
+# a rigid rod driven at exactly 10 km/s through 20 m of soil in geometry rz
+# (about 40 s of CPU).  Its front must be the cone of issue 5's criterion,
+# within 3 degrees of asin(c_L/v), and its apex must move with the source.
+add_test(NAME BolideSoilExample.RodMachCone10000
+         COMMAND ${SPHSOLID_PYTHON} ${CMAKE_SOURCE_DIR}/examples/bolide-soil/run.py
+                 --mode rod --check --lmp ${SPHSOLID_LMP_EXE}
+                 --plugin-dir $<TARGET_FILE_DIR:sphsolidplugin>
+                 --outdir ${CMAKE_CURRENT_BINARY_DIR}/bolide_soil_rod)
+set_tests_properties(BolideSoilExample.RodMachCone10000
+  PROPERTIES TIMEOUT 300 LABELS "python;lammps;example;bolide")
 # end of the bolide section

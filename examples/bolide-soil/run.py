@@ -9,6 +9,7 @@ picture them.
     python examples/bolide-soil/run.py --mode quick --analyse-only
     python examples/bolide-soil/run.py --mode quick --geometry rz   # axisymmetric (2d cases)
     python examples/bolide-soil/run.py --mode noerosion --check     # 10 km/s, erode 0, 1 ms
+    python examples/bolide-soil/run.py --mode rod --check   # the Mach cone of a source at 10 km/s
 
 A case runs, in this directory,
 
@@ -41,6 +42,14 @@ within 10% of c_L and of the soil's wave speed at the amplitude measured there.
 --as-issued adds the criterion of issue 5 this scene does not meet: the cone half-angle
 within 3 degrees of asin(c_L / v) at 10 km/s (README.md, "What is not met", says by how
 much and why).
+
+Mode rod checks the Mach cone itself, with a source that keeps its speed: in.bolide
+-var source rod, a rigid rod 0.2 m wide driven through 20 m of soil at exactly 10 km/s
+(rz by default: a cylinder of radius 0.1 m on the axis).  Its --check: the run reached
+its end, the timestep floor, no wave at the sides, damage near the rod, the apex of the
+front moves with the source, and the cone half-angle within 3 degrees of asin(c_L / v)
+at the last snapshot.  Momentum and energy are those of a driven system there and are
+not checked.
 """
 
 import argparse
@@ -98,15 +107,23 @@ MODES = {
     # rz against 3d on the same spacing: the full mode's 3d case and its axisymmetric
     # twin, run as `--mode rz3d --geometry rz` and `--mode rz3d --dim 3`
     "rz3d": [(2, 1000.0, 0.25, 3.5e-3, 9.0), (3, 1000.0, 0.25, 3.5e-3, 9.0)],
+    # the Mach cone of a source that keeps its speed: a rigid rod driven at 10 km/s
+    # (in.bolide -var source rod, MODE_VARS), 1.8 ms through 20 m of soil (18 m deep)
+    "rod": [(2, 10000.0, 0.1, 1.8e-3, 8.0)],
 }
 T_CONCRETE = 10.0 / 2600.0     # s, first arrival at the concrete (1 km/s front speed)
 ERODE = {"noerosion": 0.0}     # in.bolide's erode per mode (otherwise its default, 0.25)
+# further in.bolide variables per mode, and the geometry of a mode without --geometry
+MODE_VARS = {"rod": {"source": "rod", "soil": 20.0}}
+MODE_GEOMETRY = {"rod": "rz"}
+SOIL_DEPTH = 10.0              # m, in.bolide's soil (MODE_VARS may change it)
 
 
-def case_name(dim, speed, dx, tend=None, geometry="cartesian"):
+def case_name(dim, speed, dx, tend=None, geometry="cartesian", source="impactor"):
     shape = "rz" if geometry == "rz" else f"{dim}d"
-    return f"bolide_{shape}_v{speed:.0f}_dx{dx:g}" + (f"_t{1e3 * tend:g}ms" if tend and
-                                                      tend > T_CONCRETE else "")
+    return (f"bolide_{shape}_v{speed:.0f}_dx{dx:g}"
+            + (f"_t{1e3 * tend:g}ms" if tend and tend > T_CONCRETE else "")
+            + ("_rod" if source == "rod" else ""))
 
 
 def ring_factor(geometry):
@@ -115,12 +132,13 @@ def ring_factor(geometry):
 
 
 def run_case(args, dim, speed, dx, tend, halfwidth, outdir):
-    name = case_name(dim, speed, dx, tend, args.geometry)
+    name = case_name(dim, speed, dx, tend, args.geometry, args.source)
     cmd = [args.lmp, "-in", "in.bolide", "-var", "dim", str(dim), "-var", "speed", repr(speed),
            "-var", "dx", repr(dx), "-var", "tend", repr(tend), "-var", "halfwidth",
            repr(halfwidth), "-var", "images", "1" if args.images else "0",
            "-var", "geometry", args.geometry, "-var", "impactor", args.impactor,
            *(["-var", "erode", repr(ERODE[args.mode])] if args.mode in ERODE else []),
+           *[w for k, v in MODE_VARS.get(args.mode, {}).items() for w in ("-var", k, str(v))],
            "-var", "potentials", str(REPO / "potentials"),
            "-var", "out", str(outdir / name), "-log", str(outdir / f"{name}.log"),
            "-screen", "none"]
@@ -243,12 +261,12 @@ def interp_time(t, y, level):
     return float(np.interp(level, [y[k], y[k - 1]], [t[k], t[k - 1]]))
 
 
-def pressure_front(d, dim, dx, p_thr):
+def pressure_front(d, dim, dx, p_thr, depth=SOIL_DEPTH):
     """the outermost soil particle with p > p_thr per depth bin: (y, distance from axis)"""
     _, axis = radius(d, dim)
     soil = (d["type"] == 2) & (d["p"] > p_thr)
     ys, xs = [], []
-    for yb in np.arange(-10.0 + dx, 0.0, dx):
+    for yb in np.arange(-depth + dx, 0.0, dx):
         sel = soil & (np.abs(d["y"] - yb) < 0.5 * dx)
         if sel.any():
             ys.append(yb)
@@ -256,7 +274,7 @@ def pressure_front(d, dim, dx, p_thr):
     return np.array(ys), np.array(xs)
 
 
-def mach_cone(snaps, cols, dim, dx, t0):
+def mach_cone(snaps, cols, dim, dx, t0, depth=SOIL_DEPTH):
     """the pressure front (p > 10 MPa in the soil) at every snapshot of the phase in which
     the source, the lowest impactor particle, moves faster than c_L: its apex on the axis
     and its intersection with the ground surface.  The half-angle of the cone through the
@@ -267,7 +285,7 @@ def mach_cone(snaps, cols, dim, dx, t0):
     ymin = cols["c_ymin"]
     rows = []
     for ts, d in snaps[1:]:
-        ys, xs = pressure_front(d, dim, dx, 10.0e6)
+        ys, xs = pressure_front(d, dim, dx, 10.0e6, depth)
         if ys.size < 4:
             continue
         top = ys > -3.0 * dx
@@ -335,7 +353,8 @@ def holsapple(speed, gravity=9.81, rho_t=RHO[2]):
             "radius": kr * volume ** (1.0 / 3.0)}
 
 
-def picture_snapshots(name, snaps, dim, dx, speed, path, geometry="cartesian"):
+def picture_snapshots(name, snaps, dim, dx, speed, path, geometry="cartesian", source="impactor",
+                      depth=SOIL_DEPTH):
     times = np.array([t for t, _ in snaps])
     pick = sorted({int(np.argmin(np.abs(times - f * times[-1]))) for f in (0.1, 0.3, 0.5, 0.75, 1.0)})
     d0 = snaps[0][1]
@@ -356,12 +375,13 @@ def picture_snapshots(name, snaps, dim, dx, speed, path, geometry="cartesian"):
         for ax in axes[:, j]:
             ax.set_aspect("equal")
             ax.set_xlim(0 if geometry == "rz" else -min(10, x.max()), min(10, x.max()))
-            ax.set_ylim(-12.2, 3)
+            ax.set_ylim(-depth - 2.2, 3)
             ax.set_title(f"t = {1e3 * t:.2f} ms", fontsize=8)
             ax.tick_params(labelsize=6)
     fig.colorbar(a0, ax=axes[0, :].tolist(), label="pressure (Pa, symlog)", shrink=0.8)
     fig.colorbar(a1, ax=axes[1, :].tolist(), label="speed (m/s)", shrink=0.8)
-    fig.suptitle(f"{name}: iron bolide 10 t at {speed / 1e3:g} km/s into 10 m soil over 2 m "
+    what = "a rigid rod driven" if source == "rod" else "iron bolide 10 t"
+    fig.suptitle(f"{name}: {what} at {speed / 1e3:g} km/s into {depth:g} m soil over 2 m "
                  f"concrete ({'axisymmetric, r = x' if geometry == 'rz' else 'plane strain' if dim == 2 else '3d, slice |z0| < 0.75 dx'}, "
                  f"dx = {dx:g} m)", fontsize=9)
     fig.savefig(path, dpi=110)
@@ -421,7 +441,7 @@ def picture_cone(name, cone, speed, path):
         ax.plot([0, -(cone["source"]) * np.tan(th)], [cone["source"], 0], "0.6", ls=ls, lw=0.8)
     ax.plot(0, cone["source"], "rv", label="source (lowest impactor particle)")
     ax.set_xlim(-10, 10)
-    ax.set_ylim(-10, 1)
+    ax.set_ylim(min(-10.0, cone["apex"] - 1.0), 1)
     ax.set_aspect("equal")
     ax.set_xlabel("distance from the axis (m)")
     ax.set_ylabel("y (m)")
@@ -458,8 +478,9 @@ def picture_probes(name, probes, depth, arr, timp, path):
     plt.close(fig)
 
 
-def analyse(dim, speed, dx, tend, halfwidth, outdir, geometry="cartesian"):
-    name = case_name(dim, speed, dx, tend, geometry)
+def analyse(dim, speed, dx, tend, halfwidth, outdir, geometry="cartesian", source="impactor",
+            depth=SOIL_DEPTH):
+    name = case_name(dim, speed, dx, tend, geometry, source)
     ring = ring_factor(geometry)
     cols, natoms, nsteps, loop, deleted = read_log(outdir / f"{name}.log")
     t0 = dx / speed                      # first contact (in.bolide: v_t0)
@@ -495,7 +516,8 @@ def analyse(dim, speed, dx, tend, halfwidth, outdir, geometry="cartesian"):
     side &= last["type"] > 1
     v_side = float(np.max(np.hypot(last["vx"][side], last["vy"][side]))) if side.any() else 0.0
     out = {
-        "name": name, "dim": dim, "geometry": geometry, "speed": speed, "dx": dx, "tend": tend,
+        "name": name, "dim": dim, "geometry": geometry, "source": source, "speed": speed,
+        "dx": dx, "tend": tend,
         "halfwidth": halfwidth, "natoms": natoms, "steps": nsteps, "loop": loop,
         "t_end": float(t_end), "deleted": deleted,
         "dt_first": float(cols["Dt"][0]), "dt_min": float(cols["Dt"].min()),
@@ -527,10 +549,11 @@ def analyse(dim, speed, dx, tend, halfwidth, outdir, geometry="cartesian"):
     if wt.exists():
         w = wt.read_text().split()
         out["wall"], out["np"] = float(w[0]), int(w[1])
-    picture_snapshots(name, snaps, dim, dx, speed, outdir / f"{name}_snapshots.png", geometry)
+    picture_snapshots(name, snaps, dim, dx, speed, outdir / f"{name}_snapshots.png", geometry,
+                      source, depth)
     picture_series(name, cols, t0, crater, outdir / f"{name}_series.png")
     if speed > C_L_SOIL:
-        cone = mach_cone(snaps, cols, dim, dx, t0)
+        cone = mach_cone(snaps, cols, dim, dx, t0, depth)
         out["cone"] = cone
         if cone:
             picture_cone(name, cone, speed, outdir / f"{name}_waves.png")
@@ -552,7 +575,10 @@ def analyse(dim, speed, dx, tend, halfwidth, outdir, geometry="cartesian"):
 def checks(r, as_issued):
     """(description, passed) of every criterion of the case; as_issued adds the
     criterion of issue 5 this scene does not meet, the Mach cone at 10 km/s (README.md,
-    "What is not met")"""
+    "What is not met").  The driven rod (source rod) is checked for its cone instead of
+    the conservation of an isolated system"""
+    if r.get("source") == "rod":
+        return rod_checks(r)
     res = [
         (f"reached t_end ({1e3 * r['t_end']:.3f} of {1e3 * r['tend']:.3f} ms)",
          r["t_end"] >= r["tend"]),
@@ -595,6 +621,33 @@ def checks(r, as_issued):
         ok = bool(c) and abs(c["angle"] - r["cone_expected_impact"]) < 3.0
         res.append((f"cone half-angle {c['angle'] if c else float('nan'):.1f} deg within 3 deg of "
                     f"asin(c_L/v) = {r.get('cone_expected_impact', float('nan')):.1f} deg", ok))
+    return res
+
+
+def rod_checks(r):
+    """the rigid rod driven at exactly v: a source that keeps its speed, so its front is
+    the Mach cone, and the issue's criterion (within 3 degrees of asin(c_L/v)) applies"""
+    res = [
+        (f"reached t_end ({1e3 * r['t_end']:.3f} of {1e3 * r['tend']:.3f} ms)",
+         r["t_end"] >= r["tend"]),
+        (f"timestep never below {DT_FLOOR:g} of its first value: smallest "
+         f"{r['dt_min'] / r['dt_first']:.2f}", r["dt_min"] >= DT_FLOOR * r["dt_first"]),
+        (f"damage >= 0.5 in the impact zone (r < {ZONE:g} m): {r['n_damaged_zone']} particles",
+         r["n_damaged_zone"] > 0),
+        (f"no wave at the sides: fastest side particle {r['v_side']:.2e} m/s < 1e-3 v",
+         r["v_side"] < 1e-3 * r["speed"]),
+    ]
+    c = r.get("cone")
+    late = c["all"][len(c["all"]) // 2:] if c else []
+    v_apex = float(np.mean([k["v_apex"] for k in late])) if late else float("nan")
+    res.append((f"the front's apex moves with the source over the second half of the run: "
+                f"{v_apex:.0f} m/s, within 5% of v = {r['speed']:.0f} m/s",
+                abs(v_apex / r["speed"] - 1.0) < 0.05))
+    angle = c["angle"] if c else float("nan")
+    expected = r.get("cone_expected_impact", float("nan"))
+    res.append((f"cone half-angle {angle:.1f} deg at {1e3 * c['t'] if c else float('nan'):.2f} "
+                f"ms within 3 deg of asin(c_L/v) = {expected:.1f} deg",
+                bool(c) and abs(angle - expected) < 3.0))
     return res
 
 
@@ -649,9 +702,10 @@ def main():
     ap.add_argument("--mode", choices=tuple(MODES), default="quick")
     ap.add_argument("--speed", type=float, nargs="+", help="only the cases of these speeds")
     ap.add_argument("--dim", type=int, nargs="+", help="only the cases of these dimensions")
-    ap.add_argument("--geometry", choices=("cartesian", "rz"), default="cartesian",
+    ap.add_argument("--geometry", choices=("cartesian", "rz"),
                     help="rz: the mode's 2d cases as axisymmetric runs (pair_style sph/solid "
-                         "geometry rz; the 3d cases are skipped)")
+                         "geometry rz; the 3d cases are skipped); default cartesian, for mode "
+                         "rod rz")
     ap.add_argument("--impactor", choices=tuple(RHO_IMPACTOR), default="iron_bolide",
                     help="the impactor's material: the Tillotson iron of bolide.sphsolid "
                          "(default) or steel_1006, the Mie-Gruneisen steel used before")
@@ -669,6 +723,9 @@ def main():
                     help="with --check: also the criterion of issue 5 this scene does not meet "
                          "(the Mach cone half-angle at 10 km/s)")
     args = ap.parse_args()
+    args.geometry = args.geometry or MODE_GEOMETRY.get(args.mode, "cartesian")
+    args.source = MODE_VARS.get(args.mode, {}).get("source", "impactor")
+    depth = float(MODE_VARS.get(args.mode, {}).get("soil", SOIL_DEPTH))
     global R_IMP
     RHO[1] = RHO_IMPACTOR[args.impactor]
     R_IMP = (3.0 * MASS / (4.0 * np.pi * RHO[1])) ** (1.0 / 3.0)
@@ -686,12 +743,13 @@ def main():
                  f"--geometry {args.geometry} (rz runs only the 2d cases)")
     failed = False
     for dim, speed, dx, tend, halfwidth in cases:
-        name = case_name(dim, speed, dx, tend, args.geometry)
+        name = case_name(dim, speed, dx, tend, args.geometry, args.source)
         try:
             if not args.analyse_only:
                 wall = run_case(args, dim, speed, dx, tend, halfwidth, outdir)
                 print(f"{name}: {wall:.0f} s", flush=True)
-            r = analyse(dim, speed, dx, tend, halfwidth, outdir, args.geometry)
+            r = analyse(dim, speed, dx, tend, halfwidth, outdir, args.geometry, args.source,
+                        depth)
             (outdir / f"{name}.json").write_text(json.dumps(r, indent=1) + "\n")
             if not args.keep_dumps and not args.analyse_only:
                 (outdir / f"{name}.dump").unlink()
