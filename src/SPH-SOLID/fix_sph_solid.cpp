@@ -32,7 +32,6 @@
 #include "output.h"
 #include "update.h"
 
-#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -441,8 +440,7 @@ void FixSPHSolid::check_state()
 double FixSPHSolid::cfl_timestep()
 {
   state.fetch(atom);
-  const double local =
-      std::min(pair->local_cfl_timestep(groupbit), pair->local_frozen_crossing_time(groupbit));
+  const double local = pair->local_cfl_timestep(groupbit, true);
   double global;
   MPI_Allreduce(&local, &global, 1, MPI_DOUBLE, MPI_MIN, world);
   return global;

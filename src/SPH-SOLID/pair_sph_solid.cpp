@@ -1137,38 +1137,28 @@ void PairSPHSolid::reduce_thread_buffers(int nthreads, int nall, const PairSink 
 }
 
 /* ----------------------------------------------------------------------
-   smallest h / (c_L + |v|) over the owned SPH atoms of a group
+   smallest h / (c_L + |v|) over the owned SPH atoms of a group, and h / |v|
+   over the frozen ones outside it that move
 ------------------------------------------------------------------------- */
 
-double PairSPHSolid::local_cfl_timestep(int groupbit) const
+double PairSPHSolid::local_cfl_timestep(int groupbit, bool frozen_too) const
 {
   double dtmin = BIG;
   const int *type = atom->type;
   const int *mask = atom->mask;
   double **v = atom->v;
   for (int i = 0; i < atom->nlocal; i++) {
-    if (!(mask[i] & groupbit)) continue;
     const Material *m = material(type[i]);
     if (!m) continue;
-    const double c = m->sound_speed(m->point(state.rho[i], state.e[i], state.damage[i]));
     const double speed = std::sqrt(v[i][0] * v[i][0] + v[i][1] * v[i][1] + v[i][2] * v[i][2]);
-    dtmin = std::min(dtmin, htype[type[i]] / (c + speed));
-  }
-  return dtmin;
-}
-
-// a frozen atom carries no wave, so its sound speed does not enter; what limits the step
-// is that its neighbours see it move by at most a smoothing length
-double PairSPHSolid::local_frozen_crossing_time(int groupbit) const
-{
-  double dtmin = BIG;
-  const int *type = atom->type;
-  const int *mask = atom->mask;
-  double **v = atom->v;
-  for (int i = 0; i < atom->nlocal; i++) {
-    if ((mask[i] & groupbit) || !material(type[i])) continue;
-    const double speed = std::sqrt(v[i][0] * v[i][0] + v[i][1] * v[i][1] + v[i][2] * v[i][2]);
-    if (speed > 0.0) dtmin = std::min(dtmin, htype[type[i]] / speed);
+    if (mask[i] & groupbit) {
+      const double c = m->sound_speed(m->point(state.rho[i], state.e[i], state.damage[i]));
+      dtmin = std::min(dtmin, htype[type[i]] / (c + speed));
+    } else if (frozen_too && speed > 0.0) {
+      // a frozen atom carries no wave, so its sound speed does not enter; what limits
+      // the step is that its neighbours see it move by at most a smoothing length
+      dtmin = std::min(dtmin, htype[type[i]] / speed);
+    }
   }
   return dtmin;
 }

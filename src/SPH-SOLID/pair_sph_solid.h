@@ -45,11 +45,10 @@ class PairSPHSolid : public Pair {
   double sound_speed_of(int i) const { return soundspeed[i]; }
   // geometry rz: rings about the y axis, masses per radian (sph_axisymmetric.h)
   bool axisymmetric() const { return rz; }
-  // smallest h / (c_L + |v|) over the local atoms of a group; BIG if there are none
-  double local_cfl_timestep(int groupbit) const;
-  // smallest h / |v| over the local SPH atoms outside a group (frozen atoms that another
-  // fix moves: a driven wall, a piston, a rigid penetrator); BIG if none moves
-  double local_frozen_crossing_time(int groupbit) const;
+  // smallest h / (c_L + |v|) over the local SPH atoms of a group and, with frozen_too,
+  // h / |v| over those outside it (frozen atoms that another fix moves: a driven wall, a
+  // piston, a rigid penetrator); BIG if there are none
+  double local_cfl_timestep(int groupbit, bool frozen_too = false) const;
   // threads for per-atom loops: those of `package omp` for the /omp style, else 1
   int thread_count() const;
 
