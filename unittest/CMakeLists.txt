@@ -242,51 +242,35 @@ set_tests_properties(AxisymmetricExample.Quick PROPERTIES
 #   python examples/bolide-soil/run.py --mode quick --check --as-issued
 # All of them: ctest -R BolideSoil.
 # ---------------------------------------------------------------------------
-foreach(bolide_speed 10000 1000)
-  add_test(NAME BolideSoilExample.Quick${bolide_speed}
+# one run.py invocation with --check, its own output folder, 300 s
+function(sphsolid_bolide_test name outdir)
+  add_test(NAME BolideSoilExample.${name}
            COMMAND ${SPHSOLID_PYTHON} ${CMAKE_SOURCE_DIR}/examples/bolide-soil/run.py
-                   --mode quick --speed ${bolide_speed} --check --lmp ${SPHSOLID_LMP_EXE}
+                   ${ARGN} --check --lmp ${SPHSOLID_LMP_EXE}
                    --plugin-dir $<TARGET_FILE_DIR:sphsolidplugin>
-                   --outdir ${CMAKE_CURRENT_BINARY_DIR}/bolide_soil_quick_${bolide_speed})
-  set_tests_properties(BolideSoilExample.Quick${bolide_speed}
+                   --outdir ${CMAKE_CURRENT_BINARY_DIR}/${outdir})
+  set_tests_properties(BolideSoilExample.${name}
     PROPERTIES TIMEOUT 300 LABELS "python;lammps;example;bolide")
+endfunction()
+foreach(bolide_speed 10000 1000)
+  sphsolid_bolide_test(Quick${bolide_speed} bolide_soil_quick_${bolide_speed}
+                       --mode quick --speed ${bolide_speed})
   # the same in geometry rz (the impactor is the sphere; half the particles)
-  add_test(NAME BolideSoilExample.QuickRz${bolide_speed}
-           COMMAND ${SPHSOLID_PYTHON} ${CMAKE_SOURCE_DIR}/examples/bolide-soil/run.py
-                   --mode quick --geometry rz --speed ${bolide_speed} --check
-                   --lmp ${SPHSOLID_LMP_EXE} --plugin-dir $<TARGET_FILE_DIR:sphsolidplugin>
-                   --outdir ${CMAKE_CURRENT_BINARY_DIR}/bolide_soil_quick_rz_${bolide_speed})
-  set_tests_properties(BolideSoilExample.QuickRz${bolide_speed}
-    PROPERTIES TIMEOUT 300 LABELS "python;lammps;example;bolide")
+  sphsolid_bolide_test(QuickRz${bolide_speed} bolide_soil_quick_rz_${bolide_speed}
+                       --mode quick --geometry rz --speed ${bolide_speed})
 endforeach()
 # 10 km/s without erosion, to 1 ms: the hot expanded soil must not stall the
 # CFL timestep (run.py DT_FLOOR; the Mie-Gruneisen soil, whose thermal pressure
 # does not fall with the density, collapsed it to 0.06 of its first value), nor
 # hot expanded iron stop the run (the Mie-Gruneisen steel_1006 impactor did, at
 # 0.72 ms; the Tillotson iron of bolide.sphsolid reaches 1 ms)
-add_test(NAME BolideSoilExample.NoErosion10000
-         COMMAND ${SPHSOLID_PYTHON} ${CMAKE_SOURCE_DIR}/examples/bolide-soil/run.py
-                 --mode noerosion --check --lmp ${SPHSOLID_LMP_EXE}
-                 --plugin-dir $<TARGET_FILE_DIR:sphsolidplugin>
-                 --outdir ${CMAKE_CURRENT_BINARY_DIR}/bolide_soil_noerosion)
-set_tests_properties(BolideSoilExample.NoErosion10000
-  PROPERTIES TIMEOUT 300 LABELS "python;lammps;example;bolide")
-add_test(NAME BolideSoilExample.AsIssued10000
-         COMMAND ${SPHSOLID_PYTHON} ${CMAKE_SOURCE_DIR}/examples/bolide-soil/run.py
-                 --mode quick --speed 10000 --check --as-issued --lmp ${SPHSOLID_LMP_EXE}
-                 --plugin-dir $<TARGET_FILE_DIR:sphsolidplugin>
-                 --outdir ${CMAKE_CURRENT_BINARY_DIR}/bolide_soil_issued_10000)
-set_tests_properties(BolideSoilExample.AsIssued10000 PROPERTIES
-  DISABLED TRUE TIMEOUT 300 LABELS "python;lammps;example;bolide")
+sphsolid_bolide_test(NoErosion10000 bolide_soil_noerosion --mode noerosion)
+sphsolid_bolide_test(AsIssued10000 bolide_soil_issued_10000
+                     --mode quick --speed 10000 --as-issued)
+set_tests_properties(BolideSoilExample.AsIssued10000 PROPERTIES DISABLED TRUE)
 # The Mach cone itself, with a source that keeps its speed (run.py --mode rod):
 # a rigid rod driven at exactly 10 km/s through 20 m of soil in geometry rz
 # (about 40 s of CPU).  Its front must be the cone of issue 5's criterion,
 # within 3 degrees of asin(c_L/v), and its apex must move with the source.
-add_test(NAME BolideSoilExample.RodMachCone10000
-         COMMAND ${SPHSOLID_PYTHON} ${CMAKE_SOURCE_DIR}/examples/bolide-soil/run.py
-                 --mode rod --check --lmp ${SPHSOLID_LMP_EXE}
-                 --plugin-dir $<TARGET_FILE_DIR:sphsolidplugin>
-                 --outdir ${CMAKE_CURRENT_BINARY_DIR}/bolide_soil_rod)
-set_tests_properties(BolideSoilExample.RodMachCone10000
-  PROPERTIES TIMEOUT 300 LABELS "python;lammps;example;bolide")
+sphsolid_bolide_test(RodMachCone10000 bolide_soil_rod --mode rod)
 # end of the bolide section
