@@ -280,7 +280,10 @@ def mach_cone(snaps, cols, dim, dx, t0, depth=SOIL_DEPTH):
     and its intersection with the ground surface.  The half-angle of the cone through the
     two is atan(x_surface / depth_apex): asin(c/V) for a Mach cone of a source at speed V
     (apex at the source), 45 degrees for a hemisphere centred at the contact point.
-    Speeds: of the source (penetration front) and of the apex, between snapshots."""
+    `slope`: the half-angle of a line fitted to the front between 1/4 and 3/4 of the
+    apex's depth, which leaves out the blunt tip and the cap that the entry left at the
+    ground.  Speeds: of the source (penetration front) and of the apex, between
+    snapshots."""
     t = cols["Time"] - t0
     ymin = cols["c_ymin"]
     rows = []
@@ -299,11 +302,15 @@ def mach_cone(snaps, cols, dim, dx, t0, depth=SOIL_DEPTH):
     rows = [r for r in rows[1:] if r["v_src"] > C_L_SOIL]
     for r in rows:
         r["angle"] = float(np.degrees(np.arctan2(r["x_surface"], -r["apex"])))
+        fy, fx = -np.array(r["front_y"]), np.array(r["front_x"])
+        mid = (fy > -0.25 * r["apex"]) & (fy < -0.75 * r["apex"])
+        r["slope"] = (float(np.degrees(np.arctan(-np.polyfit(fy[mid], fx[mid], 1)[0])))
+                      if mid.sum() >= 4 else float("nan"))
     if not rows:
         return None
     last = rows[-1]           # the last snapshot of the supersonic phase
     last["all"] = [{k: r[k] for k in ("t", "apex", "source", "x_surface", "v_apex", "v_src",
-                                        "angle")} for r in rows]
+                                        "angle", "slope")} for r in rows]
     return last
 
 
@@ -674,7 +681,8 @@ def table(rows):
             for k in c["all"]:
                 waves.append(
                     f"| {r['name']} | t = {1e3 * k['t']:.2f} ms: cone half-angle (apex to "
-                    f"surface); apex / source depth | {k['angle']:.1f} deg; {-k['apex']:.2f} / "
+                    f"surface; middle-half slope); apex / source depth | {k['angle']:.1f} deg "
+                    f"({k.get('slope', float('nan')):.1f}); {-k['apex']:.2f} / "
                     f"{-k['source']:.2f} m | asin(c_L/v) = {r['cone_expected_impact']:.1f} deg "
                     f"(v = impact speed), {np.degrees(np.arcsin(C_L_SOIL / k['v_src'])):.1f} deg "
                     f"(v = source speed {k['v_src']:.0f} m/s); apex speed {k['v_apex']:.0f} m/s |")
