@@ -181,21 +181,27 @@ def best(samples):
     return min(good, key=lambda s: s.stats.loop_time) if good else None
 
 
-def paired_ratios(samples, config, peer, size, ranks=1):
-    """Per-round ratios config/peer of particle-steps/s (wall, CPU time), each from two
-    runs of the same round (run back to back: see run_order), so that both saw about
-    the same load of the shared machine."""
+def per_round_ratios(samples, top, bottom):
+    """Per-round ratios of particle-steps/s (wall, CPU time) of the run that `top` picks
+    over the run that `bottom` picks, each pair from one round (run back to back), so
+    that both saw about the same load of the shared machine."""
     wall, cpu = [], []
-    rounds = {getattr(s, "round", -1) for s in samples if s.config == config}
+    rounds = {getattr(s, "round", -1) for s in samples if top(s)}
     for r in sorted(rounds - {-1}):
-        a = [s for s in samples if s.config == config and s.size == size and s.ranks == ranks
-             and s.ok and getattr(s, "round", -1) == r]
-        b = [s for s in samples if s.config == peer and s.size == size and s.ranks == ranks
-             and s.ok and getattr(s, "round", -1) == r]
+        a = [s for s in samples if top(s) and s.ok and getattr(s, "round", -1) == r]
+        b = [s for s in samples if bottom(s) and s.ok and getattr(s, "round", -1) == r]
         if a and b:
             wall.append(a[0].stats.particle_steps_per_s / b[0].stats.particle_steps_per_s)
             cpu.append(b[0].stats.loop_cpu_time / a[0].stats.loop_cpu_time)
     return wall, cpu
+
+
+def paired_ratios(samples, config, peer, size, ranks=1):
+    """Per-round ratios config/peer (wall, CPU time) at one size and rank count: see
+    run_order for why they run back to back."""
+    def runs_of(c):
+        return lambda s: s.config == c and s.size == size and s.ranks == ranks
+    return per_round_ratios(samples, runs_of(config), runs_of(peer))
 
 
 def median_range(values, digits=2):
@@ -440,13 +446,12 @@ def mpi_rows(configs, samples, size, ranks):
             rows.append([c.short, size, "FAILED"] + ["-"] * 7)
             continue
         r1, rn = one.stats.particle_steps_per_s, many.stats.particle_steps_per_s
-        paired, ceiling = [], []
+        paired, _ = per_round_ratios(mine, lambda s: s.ranks == ranks,
+                                     lambda s: s.ranks == 1 and s.copies == 1)
+        ceiling = []
         for r in sorted({s.round for s in mine} - {-1}):
             a = [s for s in alone if s.round == r]
-            n = [s for s in mine if s.ranks == ranks and s.round == r]
             copies = [s for s in mine if s.copies == ranks and s.round == r]
-            if a and n:
-                paired.append(n[0].stats.particle_steps_per_s / a[0].stats.particle_steps_per_s)
             if a and len(copies) == ranks:
                 ceiling.append(sum(s.stats.particle_steps_per_s for s in copies)
                                / a[0].stats.particle_steps_per_s)
@@ -474,12 +479,8 @@ def omp_rows(samples, omp_samples, size, threads):
     if one is None or many is None:
         return [[c.short, size] + ["-"] * 6], header
     rate = lambda s: s.stats.particle_steps_per_s if s else math.nan    # noqa: E731
-    paired = []
-    for r in sorted({s.round for s in mine} - {-1}):
-        a = [s for s in mine if s.threads == 1 and s.round == r]
-        n = [s for s in mine if s.threads == threads and s.round == r]
-        if a and n:
-            paired.append(rate(n[0]) / rate(a[0]))
+    paired, _ = per_round_ratios(mine, lambda s: s.threads == threads,
+                                 lambda s: s.threads == 1)
     return [[c.short, size, fmt(rate(plain) / 1e6, 3), fmt(rate(one) / 1e6, 3),
              fmt(rate(many) / 1e6, 3), fmt(rate(many) / rate(one), 2), median_range(paired),
              fmt(rate(many) / rate(plain), 2)]], header
