@@ -100,7 +100,7 @@ MODES = {
     "full": [(2, 10000.0, 0.05, 1.0e-3, 10.0), (2, 1000.0, 0.05, 3.5e-3, 10.0),
              (3, 1000.0, 0.25, 3.5e-3, 9.0), (3, 10000.0, 0.25, 1.0e-3, 9.0)],
     "layered": [(2, 1000.0, 0.1, 7.0e-3, 20.0)],
-    # 10 km/s without erosion (ERODE), to 1 ms as the quick case: hot expanded soil must
+    # 10 km/s without erosion (MODE_VARS), to 1 ms as the quick case: hot expanded soil must
     # not stall the run (the Mie-Gruneisen soil did), nor hot expanded iron stop it (the
     # Mie-Gruneisen steel_1006 impactor did at 0.72 ms, README.md)
     "noerosion": [(2, 10000.0, 0.1, 1.0e-3, 10.0)],
@@ -112,9 +112,9 @@ MODES = {
     "rod": [(2, 10000.0, 0.1, 1.8e-3, 8.0)],
 }
 T_CONCRETE = 10.0 / 2600.0     # s, first arrival at the concrete (1 km/s front speed)
-ERODE = {"noerosion": 0.0}     # in.bolide's erode per mode (otherwise its default, 0.25)
-# further in.bolide variables per mode, and the geometry of a mode without --geometry
-MODE_VARS = {"rod": {"source": "rod", "soil": 20.0}}
+# in.bolide variables a mode sets (otherwise in.bolide's defaults: erode 0.25, source
+# impactor, soil 10 m), and the geometry of a mode without --geometry
+MODE_VARS = {"noerosion": {"erode": 0.0}, "rod": {"source": "rod", "soil": 20.0}}
 MODE_GEOMETRY = {"rod": "rz"}
 SOIL_DEPTH = 10.0              # m, in.bolide's soil (MODE_VARS may change it)
 
@@ -137,7 +137,6 @@ def run_case(args, dim, speed, dx, tend, halfwidth, outdir):
            "-var", "dx", repr(dx), "-var", "tend", repr(tend), "-var", "halfwidth",
            repr(halfwidth), "-var", "images", "1" if args.images else "0",
            "-var", "geometry", args.geometry, "-var", "impactor", args.impactor,
-           *(["-var", "erode", repr(ERODE[args.mode])] if args.mode in ERODE else []),
            *[w for k, v in MODE_VARS.get(args.mode, {}).items() for w in ("-var", k, str(v))],
            "-var", "potentials", str(REPO / "potentials"),
            "-var", "out", str(outdir / name), "-log", str(outdir / f"{name}.log"),
@@ -579,6 +578,27 @@ def analyse(dim, speed, dx, tend, halfwidth, outdir, geometry="cartesian", sourc
     return out
 
 
+# the criteria that every case has, the driven rod too: (description, passed)
+def reached_end(r):
+    return (f"reached t_end ({1e3 * r['t_end']:.3f} of {1e3 * r['tend']:.3f} ms)",
+            r["t_end"] >= r["tend"])
+
+
+def timestep_floor(r):
+    return (f"timestep never below {DT_FLOOR:g} of its first value: smallest "
+            f"{r['dt_min'] / r['dt_first']:.2f}", r["dt_min"] >= DT_FLOOR * r["dt_first"])
+
+
+def damage_in_zone(r):
+    return (f"damage >= 0.5 in the impact zone (r < {ZONE:g} m): {r['n_damaged_zone']} "
+            "particles", r["n_damaged_zone"] > 0)
+
+
+def no_wave_at_sides(r):
+    return (f"no wave at the sides: fastest side particle {r['v_side']:.2e} m/s < 1e-3 v",
+            r["v_side"] < 1e-3 * r["speed"])
+
+
 def checks(r, as_issued):
     """(description, passed) of every criterion of the case; as_issued adds the
     criterion of issue 5 this scene does not meet, the Mach cone at 10 km/s (README.md,
@@ -587,16 +607,13 @@ def checks(r, as_issued):
     if r.get("source") == "rod":
         return rod_checks(r)
     res = [
-        (f"reached t_end ({1e3 * r['t_end']:.3f} of {1e3 * r['tend']:.3f} ms)",
-         r["t_end"] >= r["tend"]),
+        reached_end(r),
         (f"p_y drift within runs {r['p_drift']:.2e} < {MOMENTUM_TOL:g} of m v",
          r["p_drift"] < MOMENTUM_TOL),
         (f"total energy drift within runs {r['e_drift']:.2e} < {ENERGY_TOL:g} of E",
          r["e_drift"] < ENERGY_TOL),
-        (f"timestep never below {DT_FLOOR:g} of its first value: smallest "
-         f"{r['dt_min'] / r['dt_first']:.2f}", r["dt_min"] >= DT_FLOOR * r["dt_first"]),
-        (f"damage >= 0.5 in the impact zone (r < {ZONE:g} m): {r['n_damaged_zone']} particles",
-         r["n_damaged_zone"] > 0),
+        timestep_floor(r),
+        damage_in_zone(r),
         (f"plastic strain >= {EPSP_MARK:g} in the impact zone: {r['n_yielded_zone']} particles",
          r["n_yielded_zone"] > 0),
     ]
@@ -607,8 +624,7 @@ def checks(r, as_issued):
                     f"plastic strain >= {EPSP_MARK:g}, max damage {r['damage_far_max']:.3f} < "
                     f"{FAR_DAMAGE:g}", r["n_failed_far"] == 0 and r["n_yielded_far"] == 0
                     and r["damage_far_max"] < FAR_DAMAGE))
-    res.append((f"no wave at the sides: fastest side particle {r['v_side']:.2e} m/s < 1e-3 v",
-                r["v_side"] < 1e-3 * r["speed"]))
+    res.append(no_wave_at_sides(r))
     if r["speed"] < C_L_SOIL:
         arr = np.array(r["arrival"])
         timp = np.array([np.inf if x is None else x for x in r["impactor_arrival"]])
@@ -634,16 +650,7 @@ def checks(r, as_issued):
 def rod_checks(r):
     """the rigid rod driven at exactly v: a source that keeps its speed, so its front is
     the Mach cone, and the issue's criterion (within 3 degrees of asin(c_L/v)) applies"""
-    res = [
-        (f"reached t_end ({1e3 * r['t_end']:.3f} of {1e3 * r['tend']:.3f} ms)",
-         r["t_end"] >= r["tend"]),
-        (f"timestep never below {DT_FLOOR:g} of its first value: smallest "
-         f"{r['dt_min'] / r['dt_first']:.2f}", r["dt_min"] >= DT_FLOOR * r["dt_first"]),
-        (f"damage >= 0.5 in the impact zone (r < {ZONE:g} m): {r['n_damaged_zone']} particles",
-         r["n_damaged_zone"] > 0),
-        (f"no wave at the sides: fastest side particle {r['v_side']:.2e} m/s < 1e-3 v",
-         r["v_side"] < 1e-3 * r["speed"]),
-    ]
+    res = [reached_end(r), timestep_floor(r), damage_in_zone(r), no_wave_at_sides(r)]
     c = r.get("cone")
     late = c["all"][len(c["all"]) // 2:] if c else []
     v_apex = float(np.mean([k["v_apex"] for k in late])) if late else float("nan")
