@@ -272,6 +272,44 @@ TEST(ConservationCfl, DrivenFrozenBlockLimitsTheTimestep)
               lmp.timestep(), dt_rest, dt_group);
 }
 
+/* fix sph/solid drho F: the CFL step is also cut so that no atom's density changes by
+   more than the fraction F in one step, dt <= F rho / |drho/dt|, but by at most a
+   factor 10 (an atom that needs more is spray leaving the continuum, and following it
+   would stall the run).  A 2d block expanding uniformly, v = a (r - r_cm). */
+TEST(ConservationCfl, DensityRateLimitsTheTimestep)
+{
+  auto run_with = [](double drho, double &dt_cfl, double &dt_rho) {
+    Config c;
+    c.dimension = 2;
+    c.nblock = 20;
+    c.speed = 0.0;
+    c.cfl = 0.3;
+    c.fix_extra = "drho " + std::to_string(drho);
+    Lammps lmp;
+    lmp.commands(setup_commands(c));
+    lmp.commands({"variable vx atom 2.5e4*(x-xcm(all,x))", "variable vy atom 2.5e4*(y-xcm(all,y))",
+                  "velocity all set v_vx v_vy 0.0 units box", "run 0"});
+    dt_cfl = 0.3 * lmp.global("total", 7);
+    const auto rho = lmp.gather("d_sph_rho", 1), rate = lmp.gather("d2_sph_rate", 9);
+    dt_rho = 1e300;
+    for (long k = 0; k < lmp.natoms(); k++)
+      dt_rho = std::min(dt_rho, rho[k] / std::fabs(rate[9 * k]));
+    return lmp.timestep();
+  };
+  double dt_cfl, dt_rho;
+  // binding: 1e-3 of rho / |drho/dt| is about half of the CFL step
+  const double dt = run_with(1.0e-3, dt_cfl, dt_rho);
+  EXPECT_LT(1.0e-3 * dt_rho, 0.8 * dt_cfl) << "the density limit must bind";
+  EXPECT_NEAR(dt, 1.0e-3 * dt_rho, 1e-12 * dt);
+  // a limit below a tenth of the CFL step: the tenth
+  const double dt_floor = run_with(1.0e-5, dt_cfl, dt_rho);
+  EXPECT_LT(1.0e-5 * dt_rho, 0.1 * dt_cfl);
+  EXPECT_NEAR(dt_floor, 0.1 * dt_cfl, 1e-12 * dt_floor);
+  std::printf("[ MEASURED ] expanding block: CFL step %.6e, drho 1e-3 step %.6e (rho / |drho/dt| "
+              "%.6e), drho 1e-5 step %.6e\n",
+              dt_cfl, dt, dt_rho, dt_floor);
+}
+
 /* ---------------------------------------------------------------------- */
 /* second order in time: the energy error at a fixed end time shrinks about
    4x when dt halves.  Column 3d, 2 x 180 particles, end time 25 dx/cL. */

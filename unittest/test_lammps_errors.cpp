@@ -297,6 +297,16 @@ TEST(BadInput, FixCflNotPositive)
   expect_error(model_without("fix"), "fix integrate all sph/solid cfl -0.3", {"cfl", "> 0"});
 }
 
+TEST(BadInput, FixDrhoOutOfRangeOrWithoutCfl)
+{
+  expect_error(model_without("fix"), "fix integrate all sph/solid cfl 0.3 drho 0.0",
+               {"drho", "> 0 and <= 1", "0.0"});
+  expect_error(model_without("fix"), "fix integrate all sph/solid cfl 0.3 drho 1.5",
+               {"drho", "> 0 and <= 1", "1.5"});
+  expect_error(model_without("fix"), "fix integrate all sph/solid drho 0.3",
+               {"drho", "needs 'cfl'"});
+}
+
 TEST(BadInput, FixReleaseArguments)
 {
   // release T G: a type and a group, both existing (the model has one atom type)

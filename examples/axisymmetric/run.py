@@ -189,23 +189,28 @@ def compare_wave(args, wave, res, tend, nout, res_ref=None):
 
 def axis_stability(args, res, tend, nout):
     """long rz run of the cylindrical wave: the spike indicator at the axis row,
-    |q_1 - (q_2 + (q_2 - q_3)/2)| / max|q| for q = radial stress, per frame; the
-    prediction is the even quadratic through rows 2 and 3 (radii 1.5 and 2.5 dx)"""
+    |q_1 - (q_2 + (q_2 - q_3)/2)| for q = radial stress, per frame, relative to the
+    wave's amplitude, the largest max|q - mean q| of all frames; the prediction is the
+    even quadratic through rows 2 and 3 (radii 1.5 and 2.5 dx).  (Relative to each
+    frame's own amplitude, a frame where the wave passes through a small stress shows
+    a large spike of an unchanged size.)"""
     tag = f"axis_cylindrical_rz_r{res}"
     dump, wall, log = run_lammps(args, dict(geometry="rz", wave="cylindrical", res=res, tend=tend,
                                             nout=nout, scheme=args.scheme, wfac=res / 4), tag)
     frames = read_dump(dump)
     dx = R / res
-    spikes, vmax = [], []
+    spikes, amplitude, vmax = [], [], []
     for step, rows in frames[1:]:
         x, q = rows[:, 1], rows[:, 7]
         rowq = [np.mean(q[np.abs(x - (k + 0.5) * dx) < 0.25 * dx]) for k in range(3)]
         pred = rowq[1] + 0.5 * (rowq[1] - rowq[2])
-        spikes.append(abs(rowq[0] - pred) / np.max(np.abs(q - np.mean(q))))
+        spikes.append(abs(rowq[0] - pred))
+        amplitude.append(np.max(np.abs(q - np.mean(q))))
         vmax.append(np.max(np.hypot(rows[:, 4], rows[:, 5])))
+    spikes = np.array(spikes) / max(amplitude)
     th = thermo_rows(log)
     finite = all(np.all(np.isfinite(rows)) for _, rows in frames)
-    return dict(res=res, tend=tend, wall=wall, spike_max=max(spikes), spike_mean=float(np.mean(spikes)),
+    return dict(res=res, tend=tend, wall=wall, spike_max=float(np.max(spikes)), spike_mean=float(np.mean(spikes)),
                 vmax_first=vmax[0], vmax_last=vmax[-1], finite=finite,
                 de=np.max(np.abs(th[:, 4] - th[0, 4])) / np.max(th[:, 2]), nframes=len(frames) - 1)
 
@@ -308,8 +313,8 @@ def main():
                     bad.append(f"{r['wave']}: front rz {fr / R:.3f} R vs 3d {f3 / R:.3f} R, > 1 spacing")
             if r["py_rz"] > 1e-12:
                 bad.append(f"{r['wave']}: y momentum of the rz run drifts by {r['py_rz']:.2e} of sum m|v|")
-        if not a["finite"] or a["spike_max"] > 0.4 or a["vmax_last"] > a["vmax_first"]:
-            bad.append(f"axis: finite {a['finite']}, spike {a['spike_max']:.3f} (> 0.4?), "
+        if not a["finite"] or a["spike_max"] > 0.1 or a["vmax_last"] > a["vmax_first"]:
+            bad.append(f"axis: finite {a['finite']}, spike {a['spike_max']:.3f} (> 0.1?), "
                        f"speed {a['vmax_first']:.3g} -> {a['vmax_last']:.3g}")
         if mpi is not None and mpi > 1e-7:
             bad.append(f"2 MPI ranks differ from 1 by {mpi:.1e} (relative) > 1e-7")

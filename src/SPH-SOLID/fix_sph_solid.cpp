@@ -60,13 +60,17 @@ static constexpr int Q_NONPOSITIVE = 6, Q_COMPRESSION = 7, Q_CFL = 8;
 // explicit step longer than h / (c_L + |v|) outruns the particle's own signal
 static constexpr double MAX_DENSITY_RATIO = 10.0;
 static constexpr double MAX_LOCAL_CFL = 1.0;
+// keyword drho shortens the CFL step at most this much: an atom whose density needs
+// a shorter one is leaving the continuum (spray into vacuum, where rho -> 0 while
+// drho/dt does not), and following it would stall the run instead of stopping it
+static constexpr double MIN_DRHO_STEP = 0.1;
 static constexpr bigint NO_BAD_ATOM = std::numeric_limits<bigint>::max();
 
 /* ---------------------------------------------------------------------- */
 
 FixSPHSolid::FixSPHSolid(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), cfl(0.0), check(1), warned_dt(false), release_type(0), release_group(-1),
-    dtv(0.0), dtf(0.0), pair(nullptr)
+    Fix(lmp, narg, arg), cfl(0.0), drho(0.0), check(1), warned_dt(false), release_type(0),
+    release_group(-1), dtv(0.0), dtf(0.0), pair(nullptr)
 {
   time_integrate = 1;
 
@@ -81,6 +85,10 @@ FixSPHSolid::FixSPHSolid(LAMMPS *lmp, int narg, char **arg) :
                        "Fix sph/solid: cfl {} > 1 is unstable; with check yes the run stops at "
                        "the first step whose local CFL number exceeds 1",
                        cfl);
+    } else if (key == "drho") {
+      drho = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (drho <= 0.0 || drho > 1.0)
+        error->all(FLERR, "Fix sph/solid: drho must be > 0 and <= 1, got {}", arg[iarg + 1]);
     } else if (key == "check") {
       check = utils::logical(FLERR, arg[iarg + 1], false, lmp);
     } else if (key == "release") {
@@ -99,6 +107,8 @@ FixSPHSolid::FixSPHSolid(LAMMPS *lmp, int narg, char **arg) :
     }
     iarg += 2;
   }
+  if (drho > 0.0 && cfl == 0.0)
+    error->all(FLERR, "Fix sph/solid: keyword 'drho' limits the CFL timestep and needs 'cfl'");
   if (release_type > 0) {
     force_reneighbor = 1;
     next_reneighbor = -1;
@@ -446,6 +456,19 @@ double FixSPHSolid::cfl_timestep()
   return global;
 }
 
+/* ----------------------------------------------------------------------
+   keyword drho: the smallest rho / |drho/dt| over the SPH atoms of the
+   group, with the rates of the last force evaluation
+------------------------------------------------------------------------- */
+
+double FixSPHSolid::density_timestep()
+{
+  const double local = pair->local_density_timestep(groupbit);
+  double global;
+  MPI_Allreduce(&local, &global, 1, MPI_DOUBLE, MPI_MIN, world);
+  return global;
+}
+
 /* ---------------------------------------------------------------------- */
 
 void FixSPHSolid::end_of_step()
@@ -461,7 +484,8 @@ void FixSPHSolid::set_cfl_timestep()
   // no SPH atoms in the group (e.g. all released): keep the timestep
   const double dtcfl = cfl_timestep();
   if (dtcfl >= BIG) return;
-  const double dt = cfl * dtcfl;
+  double dt = cfl * dtcfl;
+  if (drho > 0.0) dt = std::min(dt, std::max(drho * density_timestep(), MIN_DRHO_STEP * dt));
   if (dt == update->dt) return;
   update->update_time();
   update->dt = dt;

@@ -29,6 +29,7 @@ class FixSPHSolid : public Fix {
 
  protected:
   double cfl;           // Courant number, 0 = timestep command rules
+  double drho;          // largest relative density change per step, 0 = no limit
   int check;            // stop on non-finite state
   bool warned_dt;       // the "timestep exceeds CFL" warning is printed once
   int release_type;     // > 0: fully damaged atoms become this (non-SPH) type
@@ -41,6 +42,7 @@ class FixSPHSolid : public Fix {
   double particle_volume(int i, double rho) const;
   void constitutive_update(int i, const SPHSolid::Material *m, bool end_of_step);
   double cfl_timestep();
+  double density_timestep();
   void set_cfl_timestep();
   void check_state();
   int bad_quantity(int i, double &value) const;

@@ -43,7 +43,7 @@ using Matrix3r = Eigen::Matrix<double, 3, 3, Eigen::RowMajor>;
 
 static constexpr double BIG = 1.0e300;
 static constexpr int NFORWARD = 10;    // rho, e, s[6], chi, damage
-static constexpr int NREVERSE = 11;    // drho/dt, de/dt, L[9]
+static constexpr int NREVERSE = 11;    // drho/dt, de/dt, L[9] (+ dr/dr in rz, + sensor sums)
 
 // what the next forward / reverse communication carries
 enum { COMM_STATE, COMM_CHI, COMM_RATES, COMM_SENSOR, COMM_GRAD, COMM_GRAD_SUMS };
@@ -62,8 +62,8 @@ PairSPHSolid::PairSPHSolid(LAMMPS *lmp) :
     Pair(lmp), kernel_kind(KernelKind::GAUSSIAN), h_global(0.0), astress_eps(0.0), rz(false),
     htype(nullptr), hpair(nullptr), coupled(nullptr), comm_mode(COMM_STATE), nmax(0),
     pressure(nullptr), soundspeed(nullptr), spacing(nullptr), intact(nullptr), vgrad(nullptr),
-    sums(nullptr), astress(nullptr), rgrad(nullptr), threaded(false), loop_full_wanted(true),
-    loop_full(false), uniform_pairs(false)
+    drdr(nullptr), sums(nullptr), astress(nullptr), rgrad(nullptr), threaded(false),
+    loop_full_wanted(true), loop_full(false), uniform_pairs(false)
 {
   restartinfo = 0;
   single_enable = 0;
@@ -87,6 +87,7 @@ PairSPHSolid::~PairSPHSolid()
   memory->destroy(spacing);
   memory->destroy(intact);
   memory->destroy(vgrad);
+  memory->destroy(drdr);
   memory->destroy(sums);
   memory->destroy(astress);
   memory->destroy(rgrad);
@@ -130,8 +131,10 @@ void PairSPHSolid::compute(int eflag, int vflag)
   const int nthreads = vflag_either ? 1 : thread_count();
   if (nall > 0) {
     const int inum = list->inum;
-    const PairSink direct{atom->f[0], state.rate[0], SPHSolidState::NRATE, vgrad[0],
-                          use_sensor ? sums[0] : nullptr};
+    double *sensor_sums = use_sensor ? sums[0] : nullptr;
+    double *radial_identity = rz ? drdr : nullptr;
+    const PairSink direct{atom->f[0], state.rate[0], SPHSolidState::NRATE,
+                          vgrad[0],   sensor_sums,   radial_identity};
     if (nthreads == 1) {
       pair_loop(0, inum, direct, batches[0]);
     } else {
@@ -152,7 +155,7 @@ void PairSPHSolid::compute(int eflag, int vflag)
   // `loop full` wrote nothing to ghost atoms
   if (newton_pair && !loop_full) {
     comm_mode = COMM_RATES;
-    comm->reverse_comm(this, NREVERSE + (use_sensor ? (int) HybridSensor::NSUMS : 0));
+    comm->reverse_comm(this, reverse_size());
   }
   finish_rates(nlocal);
 
@@ -631,6 +634,7 @@ template <bool RZ> void PairSPHSolid::pair_loop_geometry(int iifrom, int iito, c
     double drho_i = 0.0, de_i = 0.0;
     Matrix3r l_i = Matrix3r::Zero();
     double sums_i[NS] = {};
+    double drdr_i = 0.0;
 
     const int *jlist = firstneigh[i];
     const int jnum = numneigh[i];
@@ -730,6 +734,12 @@ template <bool RZ> void PairSPHSolid::pair_loop_geometry(int iifrom, int iito, c
         Eigen::Map<Matrix3r>(out.vgrad + 9 * j).noalias() += lj;
       }
 
+      if (RZ) {
+        // dr/dr: (r_j - r_i) (grad_i W)_r, the same for both atoms of a pair and for images
+        const double q = g * d[0] * d[0] / r;
+        drdr_i += aj.volume * q;
+        if (j_side) out.drdr[j] += ai.volume * q;
+      }
       if (use_sensor)
         sensor_pair(ai, aj, aj.volume * kv.w, ai.volume * kv.w, sums_i,
                     j_side ? out.sums + NS * j : nullptr, image);
@@ -745,6 +755,7 @@ template <bool RZ> void PairSPHSolid::pair_loop_geometry(int iifrom, int iito, c
     ri[SPHSolidState::RATE_RHO] += drho_i;
     ri[SPHSolidState::RATE_E] += de_i;
     Eigen::Map<Matrix3r>(out.vgrad + 9 * i) += l_i;
+    if (RZ) out.drdr[i] += drdr_i;
     if (use_sensor)
       for (int k = 0; k < NS; k++) out.sums[NS * i + k] += sums_i[k];
   }
@@ -772,6 +783,7 @@ void PairSPHSolid::local_state(int nall)
     state.rate[i][SPHSolidState::RATE_RHO] = 0.0;
     state.rate[i][SPHSolidState::RATE_E] = 0.0;
     for (int k = 0; k < 9; k++) vgrad[i][k] = 0.0;
+    if (rz) drdr[i] = 0.0;
 
     PairAtom &a = pair_atoms[i];
     const Material *m = material(type[i]);
@@ -832,7 +844,7 @@ void PairSPHSolid::finish_rates(int nlocal)
       const double *s = state.s[i];
       const Axisymmetric::HoopTerms hoop =
           Axisymmetric::hoop_terms(atom->x[i][0], atom->v[i][0], atom->rmass[i], state.rho[i],
-                                   intact[i] * s[2] - pressure[i]);
+                                   intact[i] * s[2] - pressure[i], drdr[i]);
       atom->f[i][0] += hoop.force_r;
       state.rate[i][SPHSolidState::RATE_RHO] += hoop.drho;
       state.rate[i][SPHSolidState::RATE_E] += hoop.de;
@@ -1083,7 +1095,8 @@ template <KernelKind K> void PairSPHSolid::gradient_sums_full(int nthreads)
    every owned and ghost atom; thread 0 sums into the atom arrays
 ------------------------------------------------------------------------- */
 
-static constexpr int THREAD_STRIDE = 3 + 2 + 9 + HybridSensor::NSUMS;    // f, rates, L, sums
+static constexpr int THREAD_STRIDE =
+    3 + 2 + 9 + HybridSensor::NSUMS + 1;    // f, rates, L, sums, dr/dr
 
 int PairSPHSolid::thread_count() const
 {
@@ -1113,7 +1126,12 @@ void PairSPHSolid::grow_thread_buffers(int nthreads, int nall)
 PairSPHSolid::PairSink PairSPHSolid::thread_sink(int t, int nall)
 {
   double *base = thread_buffer.data() + (size_t) (t - 1) * nall * THREAD_STRIDE;
-  return {base, base + 3 * (size_t) nall, 2, base + 5 * (size_t) nall, base + 14 * (size_t) nall};
+  return {base,
+          base + 3 * (size_t) nall,
+          2,
+          base + 5 * (size_t) nall,
+          base + 14 * (size_t) nall,
+          base + (14 + HybridSensor::NSUMS) * (size_t) nall};
 }
 
 void PairSPHSolid::reduce_thread_buffers(int nthreads, int nall, const PairSink &direct)
@@ -1129,6 +1147,7 @@ void PairSPHSolid::reduce_thread_buffers(int nthreads, int nall, const PairSink 
       direct.rate[direct.rate_stride * i + SPHSolidState::RATE_RHO] += in.rate[2 * i];
       direct.rate[direct.rate_stride * i + SPHSolidState::RATE_E] += in.rate[2 * i + 1];
       for (int k = 0; k < 9; k++) direct.vgrad[9 * i + k] += in.vgrad[9 * i + k];
+      if (direct.drdr) direct.drdr[i] += in.drdr[i];
       if (use_sensor)
         for (int k = 0; k < HybridSensor::NSUMS; k++)
           direct.sums[HybridSensor::NSUMS * i + k] += in.sums[HybridSensor::NSUMS * i + k];
@@ -1159,6 +1178,24 @@ double PairSPHSolid::local_cfl_timestep(int groupbit, bool frozen_too) const
       // the step is that its neighbours see it move by at most a smoothing length
       dtmin = std::min(dtmin, htype[type[i]] / speed);
     }
+  }
+  return dtmin;
+}
+
+/* ----------------------------------------------------------------------
+   smallest rho / |drho/dt| over the owned SPH atoms of a group: the time in
+   which the density of the last force evaluation would change by itself
+------------------------------------------------------------------------- */
+
+double PairSPHSolid::local_density_timestep(int groupbit) const
+{
+  double dtmin = BIG;
+  const int *type = atom->type;
+  const int *mask = atom->mask;
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (!(mask[i] & groupbit) || !material(type[i])) continue;
+    const double rate = std::fabs(state.rate[i][SPHSolidState::RATE_RHO]);
+    if (rate * dtmin > state.rho[i]) dtmin = state.rho[i] / rate;
   }
   return dtmin;
 }
@@ -1195,6 +1232,7 @@ void PairSPHSolid::grow_scratch()
   memory->grow(intact, nmax, "pair:intact");
   pair_atoms.resize(nmax);
   memory->grow(vgrad, nmax, 9, "pair:vgrad");
+  if (rz) memory->grow(drdr, nmax, "pair:drdr");
   if (scheme.uses_sensor()) memory->grow(sums, nmax, HybridSensor::NSUMS, "pair:sums");
   if (astress_eps > 0.0) memory->grow(astress, nmax, 6, "pair:astress");
   if (scheme.reconstructs()) memory->grow(rgrad, nmax, ReconGradient::NSUMS, "pair:rgrad");
@@ -1336,7 +1374,7 @@ void PairSPHSolid::settings(int narg, char **arg)
 void PairSPHSolid::set_comm_sizes()
 {
   comm_forward = NFORWARD;
-  comm_reverse = NREVERSE + (scheme.uses_sensor() ? (int) HybridSensor::NSUMS : 0);
+  comm_reverse = reverse_size();
   if (scheme.reconstructs()) {
     comm_forward = std::max(comm_forward, (int) ReconGradient::NGRAD);
     comm_reverse = std::max(comm_reverse, (int) ReconGradient::NSUMS);
@@ -1590,6 +1628,12 @@ void PairSPHSolid::unpack_forward_comm(int n, int first, double *buf)
 
 /* ---------------------------------------------------------------------- */
 
+// values per atom of the reverse communication of the rates (COMM_RATES)
+int PairSPHSolid::reverse_size() const
+{
+  return NREVERSE + (rz ? 1 : 0) + (scheme.uses_sensor() ? (int) HybridSensor::NSUMS : 0);
+}
+
 int PairSPHSolid::pack_reverse_comm(int n, int first, double *buf)
 {
   int m = 0;
@@ -1605,6 +1649,7 @@ int PairSPHSolid::pack_reverse_comm(int n, int first, double *buf)
       buf[m++] = state.rate[i][SPHSolidState::RATE_RHO];
       buf[m++] = state.rate[i][SPHSolidState::RATE_E];
       for (int k = 0; k < 9; k++) buf[m++] = vgrad[i][k];
+      if (rz) buf[m++] = drdr[i];
     }
     if (use_sensor)
       for (int k = 0; k < HybridSensor::NSUMS; k++) buf[m++] = sums[i][k];
@@ -1628,6 +1673,7 @@ void PairSPHSolid::unpack_reverse_comm(int n, int *list, double *buf)
       state.rate[j][SPHSolidState::RATE_RHO] += buf[m++];
       state.rate[j][SPHSolidState::RATE_E] += buf[m++];
       for (int c = 0; c < 9; c++) vgrad[j][c] += buf[m++];
+      if (rz) drdr[j] += buf[m++];
     }
     if (use_sensor)
       for (int c = 0; c < HybridSensor::NSUMS; c++) sums[j][c] += buf[m++];
@@ -1641,6 +1687,7 @@ double PairSPHSolid::memory_usage()
   double bytes = 4.0 * nmax * sizeof(double) + 9.0 * nmax * sizeof(double);
   bytes += (double) pair_atoms.capacity() * sizeof(PairAtom);
   if (sums) bytes += (double) HybridSensor::NSUMS * nmax * sizeof(double);
+  if (drdr) bytes += (double) nmax * sizeof(double);
   if (astress) bytes += 6.0 * nmax * sizeof(double);
   if (rgrad) bytes += (double) ReconGradient::NSUMS * nmax * sizeof(double);
   return bytes;

@@ -49,6 +49,8 @@ class PairSPHSolid : public Pair {
   // h / |v| over those outside it (frozen atoms that another fix moves: a driven wall, a
   // piston, a rigid penetrator); BIG if there are none
   double local_cfl_timestep(int groupbit, bool frozen_too = false) const;
+  // smallest rho / |drho/dt| over the owned SPH atoms of a group (fix sph/solid drho)
+  double local_density_timestep(int groupbit) const;
   // threads for per-atom loops: those of `package omp` for the /omp style, else 1
   int thread_count() const;
 
@@ -94,6 +96,7 @@ class PairSPHSolid : public Pair {
   double *pressure, *soundspeed, *spacing;
   double *intact;      // 1 - damage: the fraction of the deviatoric stress that remains
   double **vgrad;      // velocity gradient L_ab = dv_a/dx_b, row major
+  double *drdr;        // geometry rz: the SPH estimate of dr/dr (Axisymmetric::hoop_terms)
   double **sums;       // discontinuity sensor sums
   double **astress;    // artificial stress R_i, Voigt
   // `reconstruct`: per atom the raw gradient sums, then the gradients of v and sigma
@@ -107,6 +110,7 @@ class PairSPHSolid : public Pair {
     int rate_stride;
     double *vgrad;    // 9 per atom
     double *sums;     // HybridSensor::NSUMS per atom, or nullptr
+    double *drdr;     // 1 per atom (geometry rz), or nullptr
   };
   bool threaded;                        // the /omp variant: split the pair loop over threads
   std::vector<double> thread_buffer;    // private sums of threads 1 .. n-1
@@ -154,6 +158,7 @@ class PairSPHSolid : public Pair {
   void allocate();
   void set_comm_sizes();
   void grow_scratch();
+  int reverse_size() const;
   void local_state(int nall);
   void finish_rates(int nlocal);
   void check_axisymmetric_positions();

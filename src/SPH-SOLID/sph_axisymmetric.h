@@ -52,8 +52,11 @@
    (w_r -> 0 there), not to round-off.  i's own image has an r weight of 0:
    it adds to density and velocity gradient, not to the radial force.
 
-   A uniform stress is in equilibrium to the lattice error of the identity
-   (0.54% of p A for the Gaussian at h = dx, the same at every radius).
+   The identity holds on a lattice to 0.54% (Gaussian, h = dx) and fails
+   where the particles are disordered (next to a flat-nosed impactor at Mach
+   4 it is 1.4-2 for soil under the nose).  The hoop terms are therefore
+   scaled by each particle's own value of it, drdr (hoop_terms), so that a
+   uniform pressure is in equilibrium at any arrangement.
 
    Totals of compute sph/solid are per radian.
 ------------------------------------------------------------------------- */
@@ -136,8 +139,16 @@ namespace Axisymmetric {
   };
 
   /* hoop terms of a particle of per-radian mass m, density rho, radial
-     velocity v_r and the acting hoop stress sigma_tt */
-  HoopTerms hoop_terms(double r, double v_r, double m, double rho, double sigma_tt);
+     velocity v_r and the acting hoop stress sigma_tt.  drdr is the particle's
+     SPH estimate of dr/dr, sum_j A_j (r_j - r_i) (grad_i W_ij)_r over its
+     neighbours and their images: 1 in the continuum, the measure with which
+     the pair weights supply sigma_rr / r.  Scaling the hoop terms by it keeps
+     a uniform pressure in equilibrium for any particle arrangement, where the
+     bare hoop force would leave p A (drdr - 1) / m, a 1 / r acceleration that
+     drives disordered particles into the axis; L_tt scales with it so that
+     F_r v_r + m de/dt = 0 still holds. */
+  HoopTerms hoop_terms(double r, double v_r, double m, double rho, double sigma_tt,
+                       double drdr = 1.0);
 
   // squared distance between a particle at (x_i, y_i) and the image of one at (x_j, y_j)
   inline double image_distance_sq(const Vector3d &xi, const Vector3d &xj)
