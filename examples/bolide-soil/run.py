@@ -104,9 +104,10 @@ MODES = {
     # not stall the run (the Mie-Gruneisen soil did), nor hot expanded iron stop it (the
     # Mie-Gruneisen steel_1006 impactor did at 0.72 ms, README.md)
     "noerosion": [(2, 10000.0, 0.1, 1.0e-3, 10.0)],
-    # rz against 3d on the same spacing: the full mode's 3d case and its axisymmetric
-    # twin, run as `--mode rz3d --geometry rz` and `--mode rz3d --dim 3`
-    "rz3d": [(2, 1000.0, 0.25, 3.5e-3, 9.0), (3, 1000.0, 0.25, 3.5e-3, 9.0)],
+    # rz against 3d on the same spacing: the full mode's 3d cases and their axisymmetric
+    # twins, run as `--mode rz3d --geometry rz` and `--mode rz3d --dim 3`
+    "rz3d": [(2, 1000.0, 0.25, 3.5e-3, 9.0), (3, 1000.0, 0.25, 3.5e-3, 9.0),
+             (2, 10000.0, 0.25, 1.0e-3, 9.0), (3, 10000.0, 0.25, 1.0e-3, 9.0)],
     # the Mach cone of a source that keeps its speed: a rigid rod driven at 10 km/s
     # (in.bolide -var source rod, MODE_VARS), 1.8 ms through 20 m of soil (18 m deep)
     "rod": [(2, 10000.0, 0.1, 1.8e-3, 8.0)],

@@ -25,12 +25,13 @@
    momentum (sum of m v_y) is exact, and since
    sum_j A_j (r_j - r_i) grad_i W_ij = e_r the part rbar - r_i of the weight
    supplies sigma . e_r / r, i.e. the hoop terms sigma_rr / r and
-   sigma_ry / r of the equations; the per-particle term -A sigma_tt completes
-   the radial one.  The work of a pair on each particle uses the same
-   weight, m_i De_i/Dt = -F_i . (v_i - w_ij), so with the hoop work
-   +A sigma_tt v_r the total energy sum m (v^2/2 + e) of pairs away from the
-   axis is conserved by the semi-discrete equations, as in cartesian geometry.  Density and the
-   velocity gradient are the planar sums plus -rho v_r / r and L_tt.
+   sigma_ry / r of the equations; the per-particle term -A sigma_tt J
+   completes the radial one (J: see the last paragraph).  The work of a pair
+   on each particle uses the same weight, m_i De_i/Dt = -F_i . (v_i - w_ij),
+   so with the hoop work +A sigma_tt J v_r the total energy sum m (v^2/2 + e)
+   of pairs away from the axis is conserved by the semi-discrete equations,
+   as in cartesian geometry.  Density and the velocity gradient are the
+   planar sums plus -rho L_tt and L_tt = J v_r / r.
 
    The axis.  A mirror (reflected) image j' = (-x_j, y_j) of every neighbour
    within the cutoff, with v_r and the r-y (and r-theta) shear reflected,
@@ -52,11 +53,16 @@
    (w_r -> 0 there), not to round-off.  i's own image has an r weight of 0:
    it adds to density and velocity gradient, not to the radial force.
 
-   The identity holds on a lattice to 0.54% (Gaussian, h = dx) and fails
-   where the particles are disordered (next to a flat-nosed impactor at Mach
-   4 it is 1.4-2 for soil under the nose).  The hoop terms are therefore
-   scaled by each particle's own value of it, drdr (hoop_terms), so that a
-   uniform pressure is in equilibrium at any arrangement.
+   The identity holds on a lattice to 0.44% (J = 0.9956 for the Gaussian at
+   h = dx, the same in every row) and fails where the particles are
+   disordered (1.8-2.1 for the soil under a flat-nosed body at Mach 4) and at
+   free surfaces (below 1).  The hoop terms are therefore scaled by each
+   particle's own value of it, J_i = sum_j A_j (r_j - r_i) (grad_i W_ij)_r
+   (drdr, hoop_terms), so that a uniform pressure is in equilibrium at any
+   arrangement: the unscaled hoop force left p A (J - 1), an acceleration
+   growing like 1 / r that drove disordered rings into the axis, and a 0.54%
+   residual of p A on the lattice.  J also makes L_tt and the planar L_rr
+   equal in a uniform radial expansion.
 
    Totals of compute sph/solid are per radian.
 ------------------------------------------------------------------------- */
