@@ -31,17 +31,17 @@ TEST(Axisymmetric, HoopTermsOfUniformRadialExpansion)
   EXPECT_NEAR(h.force_r * a * r + m * h.de, 0.0, 1e-12 * std::fabs(m * h.de));
 }
 
-TEST(Axisymmetric, HoopTermsScaleWithTheParticlesSumIdentity)
+TEST(Axisymmetric, BalancedHoopStressTakesOffThePairSumsExcess)
 {
-  // dr/dr of a disordered neighbourhood, here 1.3: force and L_tt scale with it, and the
-  // hoop force still does exactly the work the energy term stores
-  const double a = 3.0e3, r = 2.5e-3, rho = 2700.0, m = rho * r * 1.0e-6, stt = -4.0e7;
-  const HoopTerms h1 = hoop_terms(r, a * r, m, rho, stt);
-  const HoopTerms h = hoop_terms(r, a * r, m, rho, stt, 1.3);
-  EXPECT_NEAR(h.force_r, 1.3 * h1.force_r, 1e-12 * std::fabs(h1.force_r));
-  EXPECT_NEAR(h.l_tt, 1.3 * a, 1e-12 * a);
-  EXPECT_NEAR(h.drho, -1.3 * rho * a, 1e-12 * rho * a);
-  EXPECT_NEAR(h.force_r * a * r + m * h.de, 0.0, 1e-12 * std::fabs(m * h.de));
+  // a uniform pressure: the pair sums give drdr A sigma_rr, the hoop force must match it
+  const double p = 3.0e8;
+  for (double drdr : {0.9956, 1.0, 1.4, 2.1})
+    EXPECT_NEAR(balanced_hoop_stress(-p, -p, drdr), -drdr * p, 1e-12 * p) << "drdr " << drdr;
+  // a traction-free rim (sigma_rr = 0): the hoop restraint is sigma_tt itself, whatever
+  // the missing neighbours do to drdr
+  EXPECT_EQ(balanced_hoop_stress(-2.0e8, 0.0, 0.55), -2.0e8);
+  // on a regular lattice far from surfaces (drdr = 1) nothing changes
+  EXPECT_EQ(balanced_hoop_stress(-2.0e8, 5.0e7, 1.0), -2.0e8);
 }
 
 TEST(Axisymmetric, ReflectionIsAnInvolutionAndFlipsOnlyRShear)

@@ -85,12 +85,13 @@ void expect_error(Lammps &lmp, const std::string &bad, const std::vector<std::st
 
 /* Uniform pressure p in a cylinder periodic along y: away from the free surface
    at r = R the planar pair forces (weighted by the pair's mean radius) and the
-   hoop force -A sigma_tt dr/dr must cancel, also in the first rows at the axis
-   where the mirror images complete the kernel.  The hoop force is scaled by the
-   particle's own dr/dr (sph_axisymmetric.h), so they cancel to round-off; with
-   -A sigma_tt alone the remainder was the lattice error of the Gaussian sum
-   identity (0.4978 for 1/2 at h = dx), 0.54% of p A, and without the hoop force
-   it would be about 50% of p A. */
+   hoop force -A sigma~_tt must cancel, also in the first rows at the axis
+   where the mirror images complete the kernel.  sigma~_tt = sigma_tt + (J - 1)
+   sigma_rr takes off the pair sums' own excess, J the particle's dr/dr
+   (sph_axisymmetric.h), so they cancel to round-off; with -A sigma_tt alone the
+   remainder was the lattice error of the Gaussian sum identity (0.4978 for 1/2
+   at h = dx), 0.54% of p A, and without the hoop force it would be about 50% of
+   p A. */
 TEST(Axisymmetric, UniformPressureIsInEquilibriumUpToTheAxis)
 {
   Lammps lmp;
@@ -120,16 +121,14 @@ TEST(Axisymmetric, UniformPressureIsInEquilibriumUpToTheAxis)
 }
 
 /* Uniform radial expansion v_r = a r, v_y = 0 (a cylinder periodic along y):
-   the planar L_rr = k a, k = 0.9956 the lattice value of the Gaussian sum identity
-   at h = dx (2 x 0.4978, see the unit test), and the hoop component L_tt =
-   (dr/dr) v_r / r = k a with the particle's SPH estimate dr/dr = k of the same
-   sum, so that r and theta see the same strain rate: L = diag(k a, 0, k a),
-   Drho/Dt = -2 rho k a and the Jaumann rates 2 G (L - tr L / 3) in every row away
-   from the free surface, the first rows at the axis (where the mirror images
-   complete the sums) included.  Measured: within 2e-5 (relative) of these values;
-   the tolerance is 1e-4.  Without L_tt the hoop rate would be -2 G k a / 3 instead
-   of +2 G k a / 3; with L_tt = v_r / r, 2 G (2 - k) a / 3; without images the first
-   row's L_rr would miss the neighbours across the axis. */
+   L = diag(L_rr, 0, a) with the hoop component L_tt = v_r / r = a exactly and the
+   planar L_rr = k a, k = 0.9956 the lattice value of the Gaussian sum identity at
+   h = dx (2 x 0.4978, see the unit test); so Drho/Dt = -rho (k + 1) a and the
+   Jaumann rates 2 G (L - tr L / 3) in every row away from the free surface, the
+   first rows at the axis (where the mirror images complete the sums) included.
+   Measured: within 2e-5 (relative) of these values; the tolerance is 1e-4.
+   Without L_tt the hoop rate would be -2 G k a / 3 instead of +2 G (2 - k) a / 3;
+   without images the first row's L_rr would miss the neighbours across the axis. */
 TEST(Axisymmetric, UniformRadialExpansionRates)
 {
   Lammps lmp;
@@ -141,8 +140,8 @@ TEST(Axisymmetric, UniformRadialExpansionRates)
   lmp.command("run 0");
   const double k = 0.99564, G = 25.90e9;
   const auto x = lmp.gather("x", 3), rate = lmp.gather("d2_sph_rate", 9);
-  const double srr = 2.0 * G * a * k / 3.0, syy = -4.0 * G * a * k / 3.0, stt = srr,
-               drho = -2.0 * RHO0 * k * a;
+  const double srr = 2.0 * G * a * (2.0 * k - 1.0) / 3.0, syy = -2.0 * G * a * (k + 1.0) / 3.0,
+               stt = 2.0 * G * a * (2.0 - k) / 3.0, drho = -RHO0 * (k + 1.0) * a;
   const double scale = 2.0 * G * a / 3.0;
   int checked = 0;
   for (long n = 0; n < lmp.natoms(); n++) {

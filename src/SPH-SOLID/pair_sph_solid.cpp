@@ -842,9 +842,10 @@ void PairSPHSolid::finish_rates(int nlocal)
     if (!m) continue;
     if (rz) {
       const double *s = state.s[i];
-      const Axisymmetric::HoopTerms hoop =
-          Axisymmetric::hoop_terms(atom->x[i][0], atom->v[i][0], atom->rmass[i], state.rho[i],
-                                   intact[i] * s[2] - pressure[i], drdr[i]);
+      const double sigma_tt = Axisymmetric::balanced_hoop_stress(
+          intact[i] * s[2] - pressure[i], intact[i] * s[0] - pressure[i], drdr[i]);
+      const Axisymmetric::HoopTerms hoop = Axisymmetric::hoop_terms(
+          atom->x[i][0], atom->v[i][0], atom->rmass[i], state.rho[i], sigma_tt);
       atom->f[i][0] += hoop.force_r;
       state.rate[i][SPHSolidState::RATE_RHO] += hoop.drho;
       state.rate[i][SPHSolidState::RATE_E] += hoop.de;

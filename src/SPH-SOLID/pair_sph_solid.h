@@ -96,7 +96,7 @@ class PairSPHSolid : public Pair {
   double *pressure, *soundspeed, *spacing;
   double *intact;      // 1 - damage: the fraction of the deviatoric stress that remains
   double **vgrad;      // velocity gradient L_ab = dv_a/dx_b, row major
-  double *drdr;        // geometry rz: the SPH estimate of dr/dr (Axisymmetric::hoop_terms)
+  double *drdr;        // geometry rz: SPH estimate of dr/dr (balanced_hoop_stress)
   double **sums;       // discontinuity sensor sums
   double **astress;    // artificial stress R_i, Voigt
   // `reconstruct`: per atom the raw gradient sums, then the gradients of v and sigma

@@ -9,9 +9,9 @@
 namespace SPHSolid {
 namespace Axisymmetric {
 
-  HoopTerms hoop_terms(double r, double v_r, double m, double rho, double sigma_tt, double drdr)
+  HoopTerms hoop_terms(double r, double v_r, double m, double rho, double sigma_tt)
   {
-    const double inv_r = drdr / r;
+    const double inv_r = 1.0 / r;
     const double inv_rho = 1.0 / rho;
     HoopTerms h;
     h.l_tt = v_r * inv_r;

@@ -25,13 +25,14 @@
    momentum (sum of m v_y) is exact, and since
    sum_j A_j (r_j - r_i) grad_i W_ij = e_r the part rbar - r_i of the weight
    supplies sigma . e_r / r, i.e. the hoop terms sigma_rr / r and
-   sigma_ry / r of the equations; the per-particle term -A sigma_tt J
-   completes the radial one (J: see the last paragraph).  The work of a pair
-   on each particle uses the same weight, m_i De_i/Dt = -F_i . (v_i - w_ij),
-   so with the hoop work +A sigma_tt J v_r the total energy sum m (v^2/2 + e)
-   of pairs away from the axis is conserved by the semi-discrete equations,
-   as in cartesian geometry.  Density and the velocity gradient are the
-   planar sums plus -rho L_tt and L_tt = J v_r / r.
+   sigma_ry / r of the equations; the per-particle term -A sigma~_tt
+   completes the radial one, with sigma~_tt = sigma_tt + (J - 1) sigma_rr
+   (J: see the last paragraph).  The work of a pair on each particle uses
+   the same weight, m_i De_i/Dt = -F_i . (v_i - w_ij), so with the hoop work
+   +A sigma~_tt v_r the total energy sum m (v^2/2 + e) of pairs away from
+   the axis is conserved by the semi-discrete equations, as in cartesian
+   geometry.  Density and the velocity gradient are the planar sums plus
+   -rho v_r / r and L_tt = v_r / r.
 
    The axis.  A mirror (reflected) image j' = (-x_j, y_j) of every neighbour
    within the cutoff, with v_r and the r-y (and r-theta) shear reflected,
@@ -56,13 +57,12 @@
    The identity holds on a lattice to 0.44% (J = 0.9956 for the Gaussian at
    h = dx, the same in every row) and fails where the particles are
    disordered (1.8-2.1 for the soil under a flat-nosed body at Mach 4) and at
-   free surfaces (below 1).  The hoop terms are therefore scaled by each
-   particle's own value of it, J_i = sum_j A_j (r_j - r_i) (grad_i W_ij)_r
-   (drdr, hoop_terms), so that a uniform pressure is in equilibrium at any
-   arrangement: the unscaled hoop force left p A (J - 1), an acceleration
+   free surfaces (below 1).  The hoop force therefore takes off each
+   particle's own excess, with J_i = sum_j A_j (r_j - r_i) (grad_i W_ij)_r
+   (drdr, balanced_hoop_stress), so that a uniform pressure is in equilibrium
+   at any arrangement: the bare hoop force left p A (J - 1), an acceleration
    growing like 1 / r that drove disordered rings into the axis, and a 0.54%
-   residual of p A on the lattice.  J also makes L_tt and the planar L_rr
-   equal in a uniform radial expansion.
+   residual of p A on the lattice.
 
    Totals of compute sph/solid are per radian.
 ------------------------------------------------------------------------- */
@@ -144,17 +144,27 @@ namespace Axisymmetric {
     double l_tt;       // v_r / r, the theta-theta component of the velocity gradient
   };
 
+  /* the hoop stress that the hoop force of a particle acts with, given its
+     sigma_tt, sigma_rr and drdr, its SPH estimate of dr/dr: sum_j A_j (r_j - r_i)
+     (grad_i W_ij)_r over its neighbours and their images, 1 in the continuum.
+     The pair weights supply sigma_rr / r through that sum, i.e. drdr A sigma_rr
+     where the equations have A sigma_rr; the hoop force takes the excess
+     (drdr - 1) A sigma_rr off again, so that the radial equation gets
+     A (sigma_rr - sigma_tt) for any particle arrangement.  With -A sigma_tt
+     alone a uniform pressure left p A (drdr - 1), an acceleration growing like
+     1 / r that drove disordered rings into the axis.  At a free surface
+     sigma_rr is about 0, so the rim's hoop restraint is sigma_tt itself
+     (scaling sigma_tt by drdr, below 1 there, made the rz Taylor bar's
+     footprint 7-10 % wider than in 3d). */
+  inline double balanced_hoop_stress(double sigma_tt, double sigma_rr, double drdr)
+  {
+    return sigma_tt + (drdr - 1.0) * sigma_rr;
+  }
+
   /* hoop terms of a particle of per-radian mass m, density rho, radial
-     velocity v_r and the acting hoop stress sigma_tt.  drdr is the particle's
-     SPH estimate of dr/dr, sum_j A_j (r_j - r_i) (grad_i W_ij)_r over its
-     neighbours and their images: 1 in the continuum, the measure with which
-     the pair weights supply sigma_rr / r.  Scaling the hoop terms by it keeps
-     a uniform pressure in equilibrium for any particle arrangement, where the
-     bare hoop force would leave p A (drdr - 1) / m, a 1 / r acceleration that
-     drives disordered particles into the axis; L_tt scales with it so that
-     F_r v_r + m de/dt = 0 still holds. */
-  HoopTerms hoop_terms(double r, double v_r, double m, double rho, double sigma_tt,
-                       double drdr = 1.0);
+     velocity v_r and the acting hoop stress sigma_tt (balanced_hoop_stress):
+     the hoop force does the work that the energy term stores */
+  HoopTerms hoop_terms(double r, double v_r, double m, double rho, double sigma_tt);
 
   // squared distance between a particle at (x_i, y_i) and the image of one at (x_j, y_j)
   inline double image_distance_sq(const Vector3d &xi, const Vector3d &xj)
