@@ -95,9 +95,11 @@ TEST(Axisymmetric, MeanRadiusIdentityHoldsUpToTheAxis)
   const double cut = kernel.support() * h;
   const int n = 16;
   // the sum at row `row` (x_i = (row + 1/2) dx), images with signed or unsigned radius
+  double drdr = 0.0;    // the pair loop's drdr (drdr_pair_term), summed alongside
   auto identity_sum = [&](int row, bool signed_image) {
     const Vector3d xi((row + 0.5) * dx, 0.0, 0.0);
     Vector3d sum = Vector3d::Zero();
+    drdr = 0.0;
     for (int k = 0; k < n; k++)
       for (int l = -n; l <= n; l++)
         for (int image = 0; image < 2; image++) {
@@ -108,6 +110,7 @@ TEST(Axisymmetric, MeanRadiusIdentityHoldsUpToTheAxis)
           const Vector3d grad = -kernel.evaluate(r, h).dwdr * (d / r);    // grad_i W_ij = g e_ij
           const double rj = signed_image ? xj : std::fabs(xj);
           sum += dx * dx * (pair_radius(xi[0], rj) - xi[0]) * grad;
+          if (signed_image) drdr += dx * dx * drdr_pair_term(d[0], r, grad.norm());
         }
     return sum;
   };
@@ -118,6 +121,8 @@ TEST(Axisymmetric, MeanRadiusIdentityHoldsUpToTheAxis)
     const Vector3d s = identity_sum(row, true);
     EXPECT_NEAR(s[0], interior[0], 1e-12) << "row " << row;
     EXPECT_NEAR(s[1], 0.0, 1e-12) << "row " << row;
+    // drdr is twice the r component: the mean radius weighs (r_j - r_i) / 2
+    EXPECT_NEAR(drdr, 2.0 * s[0], 1e-12) << "row " << row;
   }
   // |x_j| for the images: at the first row the sum is 30% off
   EXPECT_LT(identity_sum(0, false)[0], 0.35);

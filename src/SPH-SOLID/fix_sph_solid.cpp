@@ -450,20 +450,21 @@ void FixSPHSolid::check_state()
 double FixSPHSolid::cfl_timestep()
 {
   state.fetch(atom);
-  const double local = pair->local_cfl_timestep(groupbit, true);
-  double global;
-  MPI_Allreduce(&local, &global, 1, MPI_DOUBLE, MPI_MIN, world);
-  return global;
+  return min_over_ranks(pair->local_cfl_timestep(groupbit, true));
 }
 
 /* ----------------------------------------------------------------------
    keyword drho: the smallest rho / |drho/dt| over the SPH atoms of the
-   group, with the rates of the last force evaluation
+   group, with the rates of the last force evaluation, on every rank
 ------------------------------------------------------------------------- */
 
 double FixSPHSolid::density_timestep()
 {
-  const double local = pair->local_density_timestep(groupbit);
+  return min_over_ranks(pair->local_density_timestep(groupbit));
+}
+
+double FixSPHSolid::min_over_ranks(double local) const
+{
   double global;
   MPI_Allreduce(&local, &global, 1, MPI_DOUBLE, MPI_MIN, world);
   return global;

@@ -43,6 +43,7 @@ class FixSPHSolid : public Fix {
   void constitutive_update(int i, const SPHSolid::Material *m, bool end_of_step);
   double cfl_timestep();
   double density_timestep();
+  double min_over_ranks(double local) const;
   void set_cfl_timestep();
   void check_state();
   int bad_quantity(int i, double &value) const;

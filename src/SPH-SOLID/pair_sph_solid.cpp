@@ -132,9 +132,9 @@ void PairSPHSolid::compute(int eflag, int vflag)
   if (nall > 0) {
     const int inum = list->inum;
     double *sensor_sums = use_sensor ? sums[0] : nullptr;
-    double *radial_identity = rz ? drdr : nullptr;
+    double *rz_drdr = rz ? drdr : nullptr;
     const PairSink direct{atom->f[0], state.rate[0], SPHSolidState::NRATE,
-                          vgrad[0],   sensor_sums,   radial_identity};
+                          vgrad[0],   sensor_sums,   rz_drdr};
     if (nthreads == 1) {
       pair_loop(0, inum, direct, batches[0]);
     } else {
@@ -735,8 +735,7 @@ template <bool RZ> void PairSPHSolid::pair_loop_geometry(int iifrom, int iito, c
       }
 
       if (RZ) {
-        // dr/dr: (r_j - r_i) (grad_i W)_r, the same for both atoms of a pair and for images
-        const double q = g * d[0] * d[0] / r;
+        const double q = Axisymmetric::drdr_pair_term(d[0], r, g);
         drdr_i += aj.volume * q;
         if (j_side) out.drdr[j] += ai.volume * q;
       }

@@ -144,6 +144,15 @@ namespace Axisymmetric {
     double l_tt;       // v_r / r, the theta-theta component of the velocity gradient
   };
 
+  /* a neighbour's (or image's) share of drdr, to be weighted by its area A_j:
+     (r_j - r_i) (grad_i W_ij)_r with d_r = r_j - r_i (the signed radius for an
+     image), r = |x_j - x_i| and grad_i W_ij = g (x_j - x_i) / r.  The same for
+     both atoms of a pair, as d_r and the gradient both change sign */
+  inline double drdr_pair_term(double d_r, double r, double g)
+  {
+    return g * d_r * d_r / r;
+  }
+
   /* the hoop stress that the hoop force of a particle acts with, given its
      sigma_tt, sigma_rr and drdr, its SPH estimate of dr/dr: sum_j A_j (r_j - r_i)
      (grad_i W_ij)_r over its neighbours and their images, 1 in the continuum.
