@@ -85,6 +85,9 @@ prepare_style_args() {
   printf '%s\n' '1.0e-3 scheme viscous av 0.5 1.0' '1 1 aluminium.sphsolid al6061_t6' \
     'cfl 0.5 release 2 all' '' >"$seeds/mixed2"
   printf '%s\n' '1.0e-3' '1 2 none' '' '' >"$seeds/none"
+  # a finding of the ninth session: a type bound beyond a long (std::stol out_of_range)
+  printf '%s\n' '1.0e-3' '66666666666666666666-3 1 aluminium.sphsolid al6061_t6' '' '' \
+    >"$seeds/typerange"
   cat "$root"/src/SPH-SOLID/{pair_sph_solid,fix_sph_solid,compute_sph_solid_atom}.cpp |
     grep -o '"[a-z_][a-z_0-9/]*"' | sort -u
   printf '%s\n' '"\x0a"' '" "' '"*"' '"1"' '"2"' '"0"' '"-1"' '"1e-3"' '"1e308"' '"1e-320"' \

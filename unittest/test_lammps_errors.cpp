@@ -169,6 +169,14 @@ TEST(BadInput, MissingMaterialFile)
                {"cannot open", "nothing.sphsolid"});
 }
 
+TEST(BadInput, PairCoeffTypeRangeBeyondALong)
+{
+  // utils::bounds let std::out_of_range escape here, which aborted the process
+  expect_error(with_pair_style(),
+               "pair_coeff 66666666666666666666-3 1 " + aluminium_file() + " al6061_t6",
+               {"atom type range", "66666666666666666666-3", "1-1"});
+}
+
 TEST(BadInput, UnknownMaterialName)
 {
   expect_error(with_pair_style(), "pair_coeff 1 1 " + aluminium_file() + " unobtainium",

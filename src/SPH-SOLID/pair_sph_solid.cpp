@@ -34,6 +34,7 @@
 #include <cstring>
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
 
 using namespace LAMMPS_NS;
 using namespace SPHSolid;
@@ -1395,9 +1396,19 @@ void PairSPHSolid::coeff(int narg, char **arg)
                "'I J slip nx ny nz'");
   if (!allocated) allocate();
 
+  // utils::bounds of this LAMMPS lets std::stol's out_of_range escape for a bound
+  // beyond a long (found by fuzz_style_args): turn it into the ERROR it should be
+  auto type_bounds = [&](const char *range, int &lo, int &hi) {
+    try {
+      utils::bounds(FLERR, range, 1, atom->ntypes, lo, hi, error);
+    } catch (std::logic_error &) {
+      error->all(FLERR, "Pair coeff sph/solid: atom type range '{}' is not within 1-{}", range,
+                 atom->ntypes);
+    }
+  };
   int ilo, ihi, jlo, jhi;
-  utils::bounds(FLERR, arg[0], 1, atom->ntypes, ilo, ihi, error);
-  utils::bounds(FLERR, arg[1], 1, atom->ntypes, jlo, jhi, error);
+  type_bounds(arg[0], ilo, ihi);
+  type_bounds(arg[1], jlo, jhi);
 
   // two types that are not one continuum: no coupling, or a frictionless contact
   const bool none = strcmp(arg[2], "none") == 0, slip = strcmp(arg[2], "slip") == 0;
