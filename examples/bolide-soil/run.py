@@ -24,7 +24,9 @@ to results/<mode>/ (or --outdir):
   <case>_snapshots.png  pressure (top row) and speed (bottom row) at 5 times: the paper's
                         figures 8 and 9 (a 3d case shows the slice |z0| < 0.75 dx)
   <case>_series.png     energies, momentum, eroded mass, damaged mass, ejecta, crater
-                        radius, penetration depth against time
+                        radius, penetration depth, the contact force against time
+  <case>.force.txt      per step: time, the contact force (the impactor on the target,
+                        downward; per m in 2d, per radian in rz), the impactor's p_y, atoms
   <case>_waves.png      10 km/s: the pressure front and the fitted cone; 1 km/s: the probe
                         pressures with the first arrivals and the impactor's arrival
   <case>.json           the measurements; table.md: all cases of the folder
@@ -34,9 +36,10 @@ to results/<mode>/ (or --outdir):
 --check exits 1 unless: the run reached its end time (fix sph/solid check yes stops at
 the first non-finite state), the y momentum drifts by less than MOMENTUM_TOL of m v
 and the total energy by less than ENERGY_TOL of itself within each run of the erosion
-loop, the CFL timestep stays above DT_FLOOR of its first value (a diverging sound speed
-stalls it), damage and plastic strain appear within the impact
-zone and not beyond FAR, no wave reached the side boundaries, and, at 1 km/s, the first
+loop, the contact force's impulse accounts step by step for the impactor's momentum
+(to MOMENTUM_TOL of m v; the steps that start a run of the erosion loop left out), the
+CFL timestep stays above DT_FLOOR of its first value (a diverging sound speed stalls
+it), damage and plastic strain appear within the impact zone and not beyond FAR, no wave reached the side boundaries, and, at 1 km/s, the first
 arrival at every probe precedes the impactor and the front speed (probes >= 4 m deep) is
 within 10% of c_L and of the soil's wave speed at the amplitude measured there.
 --as-issued adds the criterion of issue 5 this scene does not meet: the cone half-angle
@@ -217,6 +220,38 @@ def read_probes(path):
     return np.array(rows, dtype=float)    # step, t, p1 .. p6
 
 
+def read_force(path):
+    """in.bolide's per-step series: time, the contact force (downward positive), the
+    impactor's p_y, the atom count"""
+    rows = [l.split() for l in Path(path).read_text().splitlines() if l and l[0] != "#"]
+    a = np.array(rows, dtype=float)
+    return {"step": a[:, 0], "t": a[:, 1], "f": a[:, 2], "p_imp": a[:, 3], "natoms": a[:, 4]}
+
+
+def contact_force(series, run_starts, t0, ring, source):
+    """peak, time of the peak, impulse of the contact force (whole rings in rz), and,
+    but for the driven rod, how well that impulse accounts for the impactor's momentum.
+    fix sph/solid's velocity update is velocity Verlet, so over one step p_y changes by
+    exactly dt (F_n + F_n+1) / 2.  Left out: the steps that start a run of the erosion
+    loop (run_starts; the run's setup recomputes F_n from the corrected state, which
+    differs from the written F_n by the predictor-corrector's O(dt) difference) and those
+    that delete atoms (the change is then the deleted particles' momentum)"""
+    t, f, p, n = series["t"], series["f"], series["p_imp"], series["natoms"]
+    dt = np.diff(t)
+    step_impulse = 0.5 * dt * (f[1:] + f[:-1])
+    same = (n[1:] == n[:-1]) & ~np.isin(series["step"][:-1], list(run_starts))
+    k = int(np.argmax(f))
+    out = {"f_peak": float(ring * f[k]), "t_f_peak": float(t[k] - t0),
+           "impulse": float(ring * np.sum(step_impulse)),
+           "f_mean_second_half": float(ring * np.mean(f[t - t0 > 0.5 * (t[-1] - t0)]))}
+    if source != "rod":
+        mismatch = np.cumsum(np.where(same, np.diff(p) - step_impulse, 0.0))
+        out["impulse_balance"] = float(np.max(np.abs(mismatch)) / abs(p[0]))
+        out["impulse_steps_checked"] = float(np.mean(same))
+        out["impulse_of_p0"] = float(np.sum(step_impulse) / abs(p[0]))
+    return out
+
+
 def radius(d, dim):
     """distance from the first contact point (0, 0[, 0]) and from the axis (rz: x is the
     distance from the axis, as in 2d |x|)"""
@@ -395,9 +430,14 @@ def picture_snapshots(name, snaps, dim, dx, speed, path, geometry="cartesian", s
     plt.close(fig)
 
 
-def picture_series(name, cols, t0, crater, path):
+def picture_series(name, cols, force, t0, crater, ring, path):
     t = 1e3 * (cols["Time"] - t0)
-    fig, ax = plt.subplots(2, 3, figsize=(13, 6.5))
+    fig, ax = plt.subplots(2, 4, figsize=(17, 6.5))
+    ax[0, 3].plot(1e3 * (force["t"] - t0), ring * force["f"] / 1e6,
+                  label="contact force: impactor on target, downward")
+    ax[0, 3].set_ylabel("MN" + (" per m" if "2d" in name else ""))
+    ax[0, 3].legend(fontsize=7)
+    ax[1, 3].set_axis_off()
     ax[0, 0].plot(t, cols["c_total[1]"], label="kinetic")
     ax[0, 0].plot(t, cols["c_total[2]"], label="internal")
     ax[0, 0].plot(t, cols["c_total[3]"], label="total")
@@ -406,7 +446,8 @@ def picture_series(name, cols, t0, crater, path):
     ax[0, 0].legend(fontsize=7)
     ax[0, 1].plot(t, cols["c_total[5]"], label="p_y, whole system")
     ax[0, 1].plot(t, cols["c_timp[5]"], label="p_y, impactor")
-    ax[0, 1].plot(t, cols["c_total[4]"], label="p_x, whole system")
+    if ring == 1.0:    # in rz the sum of the rings' radial momenta is not conserved
+        ax[0, 1].plot(t, cols["c_total[4]"], label="p_x, whole system")
     ax[0, 1].set_ylabel("momentum (kg m/s)")
     ax[0, 1].legend(fontsize=7)
     ax[0, 2].plot(t, cols["c_dmass"], label="damaged mass (sum of damage x m)")
@@ -510,6 +551,7 @@ def analyse(dim, speed, dx, tend, halfwidth, outdir, geometry="cartesian", sourc
         e_drift = max(e_drift, np.max(np.abs(cols["c_total[3]"][sel] - cols["c_total[3]"][sel][0])))
     snaps = read_snapshots(outdir / f"{name}.dump")
     t_end = cols["t_halt"]
+    force = read_force(outdir / f"{name}.force.txt")
 
     last = snaps[-1][1]
     r, _ = radius(last, dim)
@@ -551,6 +593,8 @@ def analyse(dim, speed, dx, tend, halfwidth, outdir, geometry="cartesian", sourc
         "n_yielded_zone": int((yielded & (r < ZONE)).sum()),
         "v_side": v_side, "crater": crater, "penetration": float(-cols["c_ymin"].min()),
         "v_imp_end": float(-cols["c_vimp"][-1]), "holsapple": holsapple(speed),
+        **contact_force(force, {int(cols["Step"][cols["run"] == k][0]) for k in runs[1:]},
+                        t0, ring, source),
     }
     wt = outdir / f"{name}.walltime"
     if wt.exists():
@@ -558,7 +602,7 @@ def analyse(dim, speed, dx, tend, halfwidth, outdir, geometry="cartesian", sourc
         out["wall"], out["np"] = float(w[0]), int(w[1])
     picture_snapshots(name, snaps, dim, dx, speed, outdir / f"{name}_snapshots.png", geometry,
                       source, depth)
-    picture_series(name, cols, t0, crater, outdir / f"{name}_series.png")
+    picture_series(name, cols, force, t0, crater, ring, outdir / f"{name}_series.png")
     if speed > C_L_SOIL:
         cone = mach_cone(snaps, cols, dim, dx, t0, depth)
         out["cone"] = cone
@@ -613,6 +657,10 @@ def checks(r, as_issued):
          r["p_drift"] < MOMENTUM_TOL),
         (f"total energy drift within runs {r['e_drift']:.2e} < {ENERGY_TOL:g} of E",
          r["e_drift"] < ENERGY_TOL),
+        (f"the contact force's impulse accounts for the impactor's momentum, step by step: "
+         f"{r['impulse_balance']:.2e} < {MOMENTUM_TOL:g} of m v ({100 * r['impulse_steps_checked']:.0f} % "
+         f"of the steps: not those that start a run of the erosion loop)",
+         r["impulse_balance"] < MOMENTUM_TOL),
         timestep_floor(r),
         damage_in_zone(r),
         (f"plastic strain >= {EPSP_MARK:g} in the impact zone: {r['n_yielded_zone']} particles",
@@ -705,6 +753,13 @@ def table(rows):
             pk = ", ".join(f"{p / 1e6:.0f}" for p in r["probe_peak"])
             waves.append(f"| {r['name']} | first arrival at {r['probe_depth'][0]:g}..{r['probe_depth'][-1]:g} m (ms) | {arr} "
                          f"| impactor arrival: {imp}; peak pressures (MPa): {pk} |")
+        unit = " per m" if r["dim"] == 2 and r["geometry"] != "rz" else ""
+        share = (f" = {r['impulse_of_p0']:.3f} of the impactor's initial momentum"
+                 if "impulse_of_p0" in r else " (a driven rod)")
+        waves.append(f"| {r['name']} | contact force, impactor on target (downward) "
+                     f"| peak {r['f_peak'] / 1e6:.3g} MN{unit} at {1e3 * r['t_f_peak']:.3f} ms; "
+                     f"mean over the second half {r['f_mean_second_half'] / 1e6:.3g} MN{unit} "
+                     f"| impulse {r['impulse']:.4g} N s{unit}{share} |")
         h = r["holsapple"]
         cr = r["crater"][-1][1] if r["crater"] else float("nan")
         waves.append(f"| {r['name']} | crater mouth radius at {1e3 * r['t_end']:.2f} ms | {cr:.2f} m "
