@@ -18,7 +18,8 @@ add_executable(test_physics
   test_contact.cpp
   test_hybrid_sensor.cpp
   test_reconstruct.cpp
-  test_axisymmetric.cpp)
+  test_axisymmetric.cpp
+  test_continuity.cpp)
 target_link_libraries(test_physics PRIVATE sphsolid_physics GTest::gtest_main)
 target_compile_options(test_physics PRIVATE ${SPHSOLID_WARNINGS})
 # the shipped material files, parsed by one test
@@ -265,6 +266,14 @@ endforeach()
 # hot expanded iron stop the run (the Mie-Gruneisen steel_1006 impactor did, at
 # 0.72 ms; the Tillotson iron of bolide.sphsolid reaches 1 ms)
 sphsolid_bolide_test(NoErosion10000 bolide_soil_noerosion --mode noerosion)
+# the quick rz cases without erosion, with fix sph/solid's density floor (rhomin
+# 0.05, run.py --mode floor): nothing is deleted, so mass, momentum and energy
+# stay in the system.  Without the floor the 10 km/s case stops at step 77 (a
+# soil particle beside the impactor reaches a non-positive density)
+foreach(bolide_speed 10000 1000)
+  sphsolid_bolide_test(FloorRz${bolide_speed} bolide_soil_floor_rz_${bolide_speed}
+                       --mode floor --speed ${bolide_speed})
+endforeach()
 sphsolid_bolide_test(AsIssued10000 bolide_soil_issued_10000
                      --mode quick --speed 10000 --as-issued)
 set_tests_properties(BolideSoilExample.AsIssued10000 PROPERTIES DISABLED TRUE)

@@ -315,6 +315,18 @@ TEST(BadInput, FixDrhoOutOfRangeOrWithoutCfl)
                {"drho", "needs 'cfl'"});
 }
 
+TEST(BadInput, FixRhominOutOfRange)
+{
+  expect_error(model_without("fix"), "fix integrate all sph/solid rhomin 0.0",
+               {"rhomin", "> 0 and < 1", "0.0"});
+  expect_error(model_without("fix"), "fix integrate all sph/solid rhomin 1.0",
+               {"rhomin", "> 0 and < 1", "1.0"});
+  expect_error(model_without("fix"), "fix integrate all sph/solid rhomin -0.1",
+               {"rhomin", "> 0 and < 1", "-0.1"});
+  expect_error(model_without("fix"), "fix integrate all sph/solid rhomin",
+               {"rhomin", "needs a value"});
+}
+
 TEST(BadInput, FixReleaseArguments)
 {
   // release T G: a type and a group, both existing (the model has one atom type)

@@ -10,6 +10,7 @@ picture them.
     python examples/bolide-soil/run.py --mode quick --geometry rz   # axisymmetric (2d cases)
     python examples/bolide-soil/run.py --mode noerosion --check     # 10 km/s, erode 0, 1 ms
     python examples/bolide-soil/run.py --mode rod --check   # the Mach cone of a source at 10 km/s
+    python examples/bolide-soil/run.py --mode floor --check  # rz quick, no erosion: rhomin 0.05
 
 A case runs, in this directory,
 
@@ -114,12 +115,17 @@ MODES = {
     # the Mach cone of a source that keeps its speed: a rigid rod driven at 10 km/s
     # (in.bolide -var source rod, MODE_VARS), 1.8 ms through 20 m of soil (18 m deep)
     "rod": [(2, 10000.0, 0.1, 1.8e-3, 8.0)],
+    # the quick cases without erosion, the density floor instead (fix sph/solid rhomin,
+    # MODE_VARS): nothing leaves the system; rz by default (MODE_GEOMETRY)
+    "floor": [(2, 10000.0, 0.1, 1.0e-3, 10.0), (2, 1000.0, 0.1, 3.5e-3, 10.0)],
 }
 T_CONCRETE = 10.0 / 2600.0     # s, first arrival at the concrete (1 km/s front speed)
+RHOMIN = 0.05                  # mode floor: fix sph/solid rhomin (README.md "Without erosion")
 # in.bolide variables a mode sets (otherwise in.bolide's defaults: erode 0.25, source
 # impactor, soil 10 m), and the geometry of a mode without --geometry
-MODE_VARS = {"noerosion": {"erode": 0.0}, "rod": {"source": "rod", "soil": 20.0}}
-MODE_GEOMETRY = {"rod": "rz"}
+MODE_VARS = {"noerosion": {"erode": 0.0}, "rod": {"source": "rod", "soil": 20.0},
+             "floor": {"erode": 0.0, "rhomin": RHOMIN}}
+MODE_GEOMETRY = {"rod": "rz", "floor": "rz"}
 SOIL_DEPTH = 10.0              # m, in.bolide's soil (MODE_VARS may change it)
 
 

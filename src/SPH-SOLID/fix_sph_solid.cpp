@@ -21,6 +21,7 @@
 
 #include "pair_sph_solid.h"
 #include "sph_axisymmetric.h"
+#include "sph_continuity.h"
 
 #include "atom.h"
 #include "comm.h"
@@ -69,8 +70,8 @@ static constexpr bigint NO_BAD_ATOM = std::numeric_limits<bigint>::max();
 /* ---------------------------------------------------------------------- */
 
 FixSPHSolid::FixSPHSolid(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), cfl(0.0), drho(0.0), check(1), warned_dt(false), release_type(0),
-    release_group(-1), dtv(0.0), dtf(0.0), pair(nullptr)
+    Fix(lmp, narg, arg), cfl(0.0), drho(0.0), rhomin(0.0), check(1), warned_dt(false),
+    release_type(0), release_group(-1), dtv(0.0), dtf(0.0), pair(nullptr)
 {
   time_integrate = 1;
 
@@ -89,6 +90,12 @@ FixSPHSolid::FixSPHSolid(LAMMPS *lmp, int narg, char **arg) :
       drho = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
       if (drho <= 0.0 || drho > 1.0)
         error->all(FLERR, "Fix sph/solid: drho must be > 0 and <= 1, got {}", arg[iarg + 1]);
+    } else if (key == "rhomin") {
+      rhomin = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (rhomin <= 0.0 || rhomin >= 1.0)
+        error->all(FLERR,
+                   "Fix sph/solid: rhomin must be > 0 and < 1 (a fraction of rho0), got {}",
+                   arg[iarg + 1]);
     } else if (key == "check") {
       check = utils::logical(FLERR, arg[iarg + 1], false, lmp);
     } else if (key == "release") {
@@ -228,14 +235,15 @@ void FixSPHSolid::initial_integrate(int)
     double *half_v = state.half_v[i];
     const double *rate = state.rate[i];
     const double dtfm = dtf / rmass[i];
+    const double rho_floor = rhomin * m->rho0;
     for (int d = 0; d < 3; d++) {
       half_v[d] = v[i][d] + dtfm * f[i][d];
       x[i][d] += dtv * half_v[d];
       v[i][d] += 2.0 * dtfm * f[i][d];
     }
-    half[HALF_RHO] = state.rho[i] + dtf * rate[RATE_RHO];
+    half[HALF_RHO] = SPHSolid::continuity_update(state.rho[i], dtf * rate[RATE_RHO], rho_floor);
     half[HALF_E] = state.e[i] + dtf * rate[RATE_E];
-    state.rho[i] += dtv * rate[RATE_RHO];
+    state.rho[i] = SPHSolid::continuity_update(state.rho[i], dtv * rate[RATE_RHO], rho_floor);
     state.e[i] += dtv * rate[RATE_E];
     for (int c = 0; c < 6; c++) {
       half[HALF_S + c] = state.s[i][c] + dtf * rate[RATE_S + c];
@@ -269,8 +277,9 @@ void FixSPHSolid::final_integrate()
     const double *half = state.half[i];
     const double *rate = state.rate[i];
     const double dtfm = dtf / rmass[i];
+    const double rho_floor = rhomin * m->rho0;
     for (int d = 0; d < 3; d++) v[i][d] = state.half_v[i][d] + dtfm * f[i][d];
-    state.rho[i] = half[HALF_RHO] + dtf * rate[RATE_RHO];
+    state.rho[i] = SPHSolid::continuity_update(half[HALF_RHO], dtf * rate[RATE_RHO], rho_floor);
     state.e[i] = half[HALF_E] + dtf * rate[RATE_E];
     for (int c = 0; c < 6; c++) state.s[i][c] = half[HALF_S + c] + dtf * rate[RATE_S + c];
     constitutive_update(i, m, true);

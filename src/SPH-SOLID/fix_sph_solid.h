@@ -30,6 +30,7 @@ class FixSPHSolid : public Fix {
  protected:
   double cfl;           // Courant number, 0 = timestep command rules
   double drho;          // largest relative density change per step, 0 = no limit
+  double rhomin;        // density floor, a fraction of each material's rho0, 0 = none
   int check;            // stop on non-finite state
   bool warned_dt;       // the "timestep exceeds CFL" warning is printed once
   int release_type;     // > 0: fully damaged atoms become this (non-SPH) type
