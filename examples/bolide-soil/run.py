@@ -533,7 +533,7 @@ def picture_probes(name, probes, depth, arr, timp, path):
 
 
 def analyse(dim, speed, dx, tend, halfwidth, outdir, geometry="cartesian", source="impactor",
-            depth=SOIL_DEPTH):
+            depth=SOIL_DEPTH, rhomin=0.0):
     name = case_name(dim, speed, dx, tend, geometry, source)
     ring = ring_factor(geometry)
     cols, natoms, nsteps, loop, deleted = read_log(outdir / f"{name}.log")
@@ -569,6 +569,8 @@ def analyse(dim, speed, dx, tend, halfwidth, outdir, geometry="cartesian", sourc
     if dim == 3:
         side |= np.abs(last["z"]) > halfwidth - dx
     side &= last["type"] > 1
+    # density against each particle's rho0 (the floor of fix sph/solid rhomin)
+    rho_ratio = last["rho"] / np.vectorize(RHO.get)(last["type"].astype(int))
     v_side = float(np.max(np.hypot(last["vx"][side], last["vy"][side]))) if side.any() else 0.0
     out = {
         "name": name, "dim": dim, "geometry": geometry, "source": source, "speed": speed,
@@ -599,6 +601,9 @@ def analyse(dim, speed, dx, tend, halfwidth, outdir, geometry="cartesian", sourc
         "n_yielded_zone": int((yielded & (r < ZONE)).sum()),
         "v_side": v_side, "crater": crater, "penetration": float(-cols["c_ymin"].min()),
         "v_imp_end": float(-cols["c_vimp"][-1]), "holsapple": holsapple(speed),
+        "rhomin": rhomin, "rho_ratio_min": float(rho_ratio.min()),
+        # the dump writes 7 digits
+        "n_at_floor": int(np.sum(rho_ratio < rhomin * (1.0 + 1.0e-6))) if rhomin > 0 else 0,
         **contact_force(force, {int(cols["Step"][cols["run"] == k][0]) for k in runs[1:]},
                         t0, ring, source),
     }
@@ -680,6 +685,11 @@ def checks(r, as_issued):
                     f"{FAR_DAMAGE:g}", r["n_failed_far"] == 0 and r["n_yielded_far"] == 0
                     and r["damage_far_max"] < FAR_DAMAGE))
     res.append(no_wave_at_sides(r))
+    if r.get("rhomin", 0.0) > 0.0:
+        res.append((f"the density floor holds and is used: smallest rho / rho0 "
+                    f"{r['rho_ratio_min']:.6f} >= rhomin {r['rhomin']:g}, {r['n_at_floor']} "
+                    "particles at the floor at the end",
+                    r["rho_ratio_min"] >= r["rhomin"] * (1.0 - 1.0e-6) and r["n_at_floor"] > 0))
     if r["speed"] < C_L_SOIL:
         arr = np.array(r["arrival"])
         timp = np.array([np.inf if x is None else x for x in r["impactor_arrival"]])
@@ -826,7 +836,7 @@ def main():
                 wall = run_case(args, dim, speed, dx, tend, halfwidth, outdir)
                 print(f"{name}: {wall:.0f} s", flush=True)
             r = analyse(dim, speed, dx, tend, halfwidth, outdir, args.geometry, args.source,
-                        depth)
+                        depth, float(MODE_VARS.get(args.mode, {}).get("rhomin", 0.0)))
             (outdir / f"{name}.json").write_text(json.dumps(r, indent=1) + "\n")
             if not args.keep_dumps and not args.analyse_only:
                 (outdir / f"{name}.dump").unlink()
