@@ -85,6 +85,8 @@ prepare_style_args() {
   printf '%s\n' '1.0e-3 scheme viscous av 0.5 1.0' '1 1 aluminium.sphsolid al6061_t6' \
     'cfl 0.5 release 2 all' '' >"$seeds/mixed2"
   printf '%s\n' '1.0e-3' '1 2 none' '' '' >"$seeds/none"
+  printf '%s\n' '1.0e-3' '1 1 aluminium.sphsolid al6061_t6' \
+    'cfl 0.3 drho 0.3 rhomin 0.05' '' >"$seeds/floor"
   # a finding of the ninth session: a type bound beyond a long (std::stol out_of_range)
   printf '%s\n' '1.0e-3' '66666666666666666666-3 1 aluminium.sphsolid al6061_t6' '' '' \
     >"$seeds/typerange"
