@@ -40,9 +40,11 @@ and the total energy by less than ENERGY_TOL of itself within each run of the er
 loop, the contact force's impulse accounts step by step for the impactor's momentum
 (to MOMENTUM_TOL of m v; the steps that start a run of the erosion loop left out), the
 CFL timestep stays above DT_FLOOR of its first value (a diverging sound speed stalls
-it), damage and plastic strain appear within the impact zone and not beyond FAR, no wave reached the side boundaries, and, at 1 km/s, the first
-arrival at every probe precedes the impactor and the front speed (probes >= 4 m deep) is
-within 10% of c_L and of the soil's wave speed at the amplitude measured there.
+it), damage and plastic strain appear within the impact zone and not beyond FAR, no
+wave reached the side boundaries, with `rhomin` (mode floor) the density floor holds
+and is reached, and, at 1 km/s, the first arrival at every probe precedes the impactor
+and the front speed (probes >= 4 m deep) is within 10% of c_L and of the soil's wave
+speed at the amplitude measured there.
 --as-issued adds the criterion of issue 5 this scene does not meet: the cone half-angle
 within 3 degrees of asin(c_L / v) at 10 km/s (README.md, "What is not met", says by how
 much and why).
@@ -245,15 +247,15 @@ def contact_force(series, run_starts, t0, ring, source):
     t, f, p, n = series["t"], series["f"], series["p_imp"], series["natoms"]
     dt = np.diff(t)
     step_impulse = 0.5 * dt * (f[1:] + f[:-1])
-    same = (n[1:] == n[:-1]) & ~np.isin(series["step"][:-1], list(run_starts))
+    checked = (n[1:] == n[:-1]) & ~np.isin(series["step"][:-1], list(run_starts))
     k = int(np.argmax(f))
     out = {"f_peak": float(ring * f[k]), "t_f_peak": float(t[k] - t0),
            "impulse": float(ring * np.sum(step_impulse)),
            "f_mean_second_half": float(ring * np.mean(f[t - t0 > 0.5 * (t[-1] - t0)]))}
     if source != "rod":
-        mismatch = np.cumsum(np.where(same, np.diff(p) - step_impulse, 0.0))
+        mismatch = np.cumsum(np.where(checked, np.diff(p) - step_impulse, 0.0))
         out["impulse_balance"] = float(np.max(np.abs(mismatch)) / abs(p[0]))
-        out["impulse_steps_checked"] = float(np.mean(same))
+        out["impulse_steps_checked"] = float(np.mean(checked))
         out["impulse_of_p0"] = float(np.sum(step_impulse) / abs(p[0]))
     return out
 
@@ -268,6 +270,11 @@ def radius(d, dim):
     return np.hypot(axis, d["y"]), axis
 
 
+def rest_density(d):
+    """rho0 of each particle of a snapshot, by its type"""
+    return np.select([d["type"] == 2, d["type"] == 3], [RHO[2], RHO[3]], RHO[1])
+
+
 def crater_radius(d, dim, dx, geometry="cartesian"):
     """radius of the crater mouth: walking out from the axis in bins of dx through the
     surface band (the two lattice rows below y = 0), the first of three consecutive bins
@@ -275,7 +282,7 @@ def crater_radius(d, dim, dx, geometry="cartesian"):
     than half their rest density (sparse spray and hot vapour in the cavity do not
     count)"""
     _, axis = radius(d, dim)
-    rho0 = np.select([d["type"] == 2, d["type"] == 3], [RHO[2], RHO[3]], RHO[1])
+    rho0 = rest_density(d)
     band = (d["type"] >= 2) & (d["y"] > -2.0 * dx) & (d["y"] < 0.0) & (d["rho"] > 0.5 * rho0)
     counts, edges = np.histogram(axis[band], bins=np.arange(0.0, 20.0, dx))
     # undisturbed count per bin: two rows of 2 (both sides of the axis), rz 1 (x >= 0),
@@ -570,7 +577,7 @@ def analyse(dim, speed, dx, tend, halfwidth, outdir, geometry="cartesian", sourc
         side |= np.abs(last["z"]) > halfwidth - dx
     side &= last["type"] > 1
     # density against each particle's rho0 (the floor of fix sph/solid rhomin)
-    rho_ratio = last["rho"] / np.vectorize(RHO.get)(last["type"].astype(int))
+    rho_ratio = last["rho"] / rest_density(last)
     v_side = float(np.max(np.hypot(last["vx"][side], last["vy"][side]))) if side.any() else 0.0
     out = {
         "name": name, "dim": dim, "geometry": geometry, "source": source, "speed": speed,
@@ -669,8 +676,9 @@ def checks(r, as_issued):
         (f"total energy drift within runs {r['e_drift']:.2e} < {ENERGY_TOL:g} of E",
          r["e_drift"] < ENERGY_TOL),
         (f"the contact force's impulse accounts for the impactor's momentum, step by step: "
-         f"{r['impulse_balance']:.2e} < {MOMENTUM_TOL:g} of m v ({100 * r['impulse_steps_checked']:.0f} % "
-         f"of the steps: not those that start a run of the erosion loop)",
+         f"{r['impulse_balance']:.2e} < {MOMENTUM_TOL:g} of m v "
+         f"({100 * r['impulse_steps_checked']:.0f} % of the steps: not those that start a run "
+         "of the erosion loop)",
          r["impulse_balance"] < MOMENTUM_TOL),
         timestep_floor(r),
         damage_in_zone(r),
