@@ -97,7 +97,8 @@ def command(args, s, cfl, log):
         "-var", "scheme", s.scheme, "-var", "kernel", s.kernel, "-var", "hfac",
         repr(KERNEL_HFAC[s.kernel]), "-var", "cfl", repr(cfl), "-var", "steps", args.steps,
         "-var", "every", args.every, "-var", "potentials", bl.REPO / "potentials",
-        "-log", log, "-nocite")]
+        "-log", log, "-nocite")] + (["-var", "options", args.pair_options]
+                                    if args.pair_options else [])
 
 
 def judge(args, t, done):
@@ -255,6 +256,9 @@ def parse_args(argv):
     parser.add_argument("--cfl-max", type=float, default=6.4)
     parser.add_argument("--energy-tol", type=float, default=0.01)
     parser.add_argument("--speed-tol", type=float, default=1.5)
+    parser.add_argument("--pair-options", default="",
+                        help="more pair_style keywords for every run, e.g. 'gradient "
+                        "normalised' (in.stability's `options` variable)")
     parser.add_argument("--jobs", type=int, default=1, choices=(1, 2))
     parser.add_argument("--report-only", action="store_true")
     parser.add_argument("--lmp", type=Path, default=bl.DEFAULT_LMP)

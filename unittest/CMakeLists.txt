@@ -19,7 +19,8 @@ add_executable(test_physics
   test_hybrid_sensor.cpp
   test_reconstruct.cpp
   test_axisymmetric.cpp
-  test_continuity.cpp)
+  test_continuity.cpp
+  test_kernel_moment.cpp)
 target_link_libraries(test_physics PRIVATE sphsolid_physics GTest::gtest_main)
 target_compile_options(test_physics PRIVATE ${SPHSOLID_WARNINGS})
 # the shipped material files, parsed by one test

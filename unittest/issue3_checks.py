@@ -80,9 +80,29 @@ def pulse(args, c):
     c.within("none/cubic res 200: measured minus lattice-predicted speed error [%]",
              measured - predicted, -0.02, 0.02)
 
+    # `gradient normalised` divides the lattice factor out: the pulse runs at c_L and the
+    # plain equations converge at second order.  wendland h = 1.3 dx measured L1(v)
+    # 0.0131 / 0.00314 / 0.000661 at res 100 / 200 / 400 (p = 2.07, 2.25), speed error
+    # +0.001 % (-2.61 % without)
+    na = bench_pulse.parse_args(common(args, ["--quick", "--pair-options", "gradient normalised"]))
+    na.outdir = Path(na.outdir) / "normalised"
+    nruns = [bench_pulse.PulseRun("none", "wendland", n) for n in (100, 200, 400)]
+    bench_pulse.run_sweep(na, nruns, echo=False)
+    for r in nruns:
+        c.true(f"{r.label} gradient normalised res {r.res} ran", r.status == "ok", r.message)
+    if not all(r.status == "ok" for r in nruns):
+        return
+    c.within("none/wendland gradient normalised res 400: speed error [%]", nruns[-1].speed_pct,
+             -0.02, 0.02)
+    for a, b in ((0, 1), (1, 2)):
+        pts = [(r.res, r.l1_v) for r in (nruns[a], nruns[b])]
+        c.within(f"none/wendland gradient normalised: order of L1(v), res {nruns[a].res} -> "
+                 f"{nruns[b].res}", bench_pulse.slope(pts), 1.8, 3.0)
+
 
 def stability(args, c):
-    """impact10k with hybrid: CFL 0.3 stable for 2000 steps; CFL 1.5 stopped by check."""
+    """impact10k with hybrid: CFL 0.3 stable for 2000 steps; CFL 1.5 stopped by check;
+    riemann with gradient normalised stable at CFL 0.4."""
     sa = bench_stability.parse_args(common(args, ["--quick"]))
     sa.outdir.mkdir(parents=True, exist_ok=True)
     plugin_dir, _, _ = bl.plugin_snapshot(sa.plugin_dir, sa.outdir / "plugin")
@@ -98,6 +118,18 @@ def stability(args, c):
     c.true("  ... stopped by check yes with its ERROR (atom, quantity, step)",
            bool(bad.check_error), bad.check_error or bad.ended)
     c.true("  ... no nan or inf in the thermo output before", not bad.nonfinite_output)
+
+    # `gradient normalised` at the free surfaces of the impact: with the factor clamped
+    # only to [0.5, 2] riemann was unstable from CFL 0.08 (max |v| 4.1 v0); with the clamp
+    # [0.8, 1.25] it is stable to 0.80, as without the option (0.775)
+    sn = bench_stability.parse_args(common(args, ["--quick", "--pair-options",
+                                                  "gradient normalised"]))
+    sn.outdir = Path(sn.outdir) / "normalised"
+    sn.outdir.mkdir(parents=True, exist_ok=True)
+    r = bench_stability.Search("impact10k", "riemann", "gaussian")
+    ok = bench_stability.try_cfl(sn, env, r, 0.4)
+    c.true("impact10k riemann gradient normalised CFL 0.4: stable for 2000 steps",
+           ok.stable and ok.steps == 2000, ok.ended or f"{ok.steps} steps")
 
 
 def cantilever(args, c):

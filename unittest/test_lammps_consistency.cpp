@@ -47,6 +47,15 @@ Config recon_config(const std::string &scheme, int dim, const std::string &limit
   return c;
 }
 
+// the same with more pair_style keywords
+Config extra_config(const std::string &scheme, int dim, const std::string &extra,
+                    const std::string &kernel = "gaussian", double hfac = 1.0)
+{
+  Config c = newton_config(scheme, dim, "al6061_t6", kernel, hfac);
+  c.pair_extra += extra;
+  return c;
+}
+
 void PrintTo(const NewtonCase &c, std::ostream *os)
 {
   *os << c.name;
@@ -150,15 +159,22 @@ const NewtonCase SCHEME_CASES[] = {
     {"column2d_riemann_reconstruct_superbee_1p25",
      recon_config("riemann", 2, "superbee compression 1.25")},
     {"column3d_hybridized_reconstruct_minmod_wendland",
-     recon_config("hybridized", 3, "minmod", "wendland", 1.3)}};
+     recon_config("hybridized", 3, "minmod", "wendland", 1.3)},
+    {"column3d_hybrid_gradient_normalised", extra_config("hybrid", 3, " gradient normalised")},
+    {"column2d_riemann_gradient_normalised_wendland",
+     extra_config("riemann", 2, " gradient normalised", "wendland", 1.3)},
+    {"column2d_riemann_gradient_normalised_reconstruct_superbee",
+     extra_config("riemann", 2, " gradient normalised reconstruct superbee")}};
 
-/* `reconstruct` with `loop half`: its gradient sums go to the ghosts' owners by reverse
-   communication when newton is on */
+/* `reconstruct` and `gradient normalised` with `loop half`: their sums go to the ghosts'
+   owners by reverse communication when newton is on */
 const NewtonCase HALF_LOOP_CASES[] = {
     {"column3d_hybrid_reconstruct_mc_half", recon_config("hybrid", 3, "mc", "gaussian", 1.0,
                                                          " loop half")},
     {"column2d_riemann_reconstruct_superbee_half",
-     recon_config("riemann", 2, "superbee", "gaussian", 1.0, " loop half")}};
+     recon_config("riemann", 2, "superbee", "gaussian", 1.0, " loop half")},
+    {"column3d_hybrid_gradient_normalised_half",
+     extra_config("hybrid", 3, " gradient normalised loop half")}};
 
 std::string case_name(const ::testing::TestParamInfo<NewtonCase> &info)
 {

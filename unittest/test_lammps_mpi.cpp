@@ -64,7 +64,7 @@ MpiCase column(const std::string &name, int dim, const std::string &scheme, bool
 }
 
 // the same case with more pair_style keywords
-MpiCase reconstruct(MpiCase m, const std::string &extra)
+MpiCase with_keywords(MpiCase m, const std::string &extra)
 {
   m.config.pair_extra += extra;
   return m;
@@ -168,15 +168,21 @@ INSTANTIATE_TEST_SUITE_P(
                              0.0, "wendland", 1.3),
                       column("column3d_viscous_cfl", 3, "viscous", true, "al6061_t6", 0.3),
                       column("column2d_hybrid", 2, "hybrid", true, "al6061_t6", 0.0),
-                      reconstruct(column("column3d_hybrid_reconstruct_mc_newton", 3, "hybrid", true,
+                      with_keywords(column("column3d_hybrid_reconstruct_mc_newton", 3, "hybrid", true,
                                          "al6061_t6", 0.0),
                                   " reconstruct mc"),
-                      reconstruct(column("column2d_riemann_reconstruct_half_nonewton", 2,
+                      with_keywords(column("column2d_riemann_reconstruct_half_nonewton", 2,
                                          "riemann", false, "al6061_t6", 0.0),
                                   " reconstruct superbee loop half"),
-                      reconstruct(column("column3d_riemann_reconstruct_half_newton", 3, "riemann",
+                      with_keywords(column("column3d_riemann_reconstruct_half_newton", 3, "riemann",
                                          true, "al6061_t6", 0.0),
                                   " reconstruct minmod loop half"),
+                      with_keywords(column("column3d_hybrid_gradient_normalised_newton", 3,
+                                         "hybrid", true, "al6061_t6", 0.0),
+                                  " gradient normalised"),
+                      with_keywords(column("column2d_riemann_gradient_normalised_half_newton", 2,
+                                         "riemann", true, "al6061_t6", 0.0),
+                                  " gradient normalised reconstruct mc loop half"),
                       oblique("oblique_hybrid_cfl", "hybrid", 0.3),
                       oblique("oblique_hybridized", "hybridized", 0.0)),
     [](const ::testing::TestParamInfo<MpiCase> &info) {

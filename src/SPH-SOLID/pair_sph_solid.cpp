@@ -10,6 +10,7 @@
 #include "pair_sph_solid.h"
 
 #include "sph_axisymmetric.h"
+#include "sph_kernel_moment.h"
 #include "sph_material_file.h"
 #include "sph_neighbour_gather.h"
 
@@ -47,7 +48,8 @@ static constexpr int NFORWARD = 10;    // rho, e, s[6], chi, damage
 static constexpr int NREVERSE = 11;    // drho/dt, de/dt, L[9] (+ dr/dr in rz, + sensor sums)
 
 // what the next forward / reverse communication carries
-enum { COMM_STATE, COMM_CHI, COMM_RATES, COMM_SENSOR, COMM_GRAD, COMM_GRAD_SUMS };
+enum { COMM_STATE, COMM_CHI, COMM_RATES, COMM_SENSOR, COMM_GRAD, COMM_GRAD_SUMS, COMM_MOMENT,
+       COMM_MOMENT_SUMS };
 
 /* entry jj of the partners of atom i: its neighbours (jj < jnum) and, in geometry rz,
    their mirror images across the axis (jnum <= jj < 2 jnum), then i's own (jj = 2 jnum) */
@@ -63,7 +65,8 @@ PairSPHSolid::PairSPHSolid(LAMMPS *lmp) :
     Pair(lmp), kernel_kind(KernelKind::GAUSSIAN), h_global(0.0), astress_eps(0.0), rz(false),
     htype(nullptr), hpair(nullptr), coupled(nullptr), comm_mode(COMM_STATE), nmax(0),
     pressure(nullptr), soundspeed(nullptr), spacing(nullptr), intact(nullptr), vgrad(nullptr),
-    drdr(nullptr), sums(nullptr), astress(nullptr), rgrad(nullptr), threaded(false),
+    drdr(nullptr), sums(nullptr), astress(nullptr), rgrad(nullptr), normalised_gradient(false), gmoment(nullptr),
+    threaded(false),
     loop_full_wanted(true), loop_full(false), uniform_pairs(false)
 {
   restartinfo = 0;
@@ -92,6 +95,7 @@ PairSPHSolid::~PairSPHSolid()
   memory->destroy(sums);
   memory->destroy(astress);
   memory->destroy(rgrad);
+  memory->destroy(gmoment);
 }
 
 /* ----------------------------------------------------------------------
@@ -123,8 +127,10 @@ void PairSPHSolid::compute(int eflag, int vflag)
   }
   if (loop_full) find_uniform_pairs();
   if ((int) batches.size() < thread_count()) batches.resize(thread_count());
-  // `reconstruct`: the gradients of the present state, on owned and ghost atoms
-  if (scheme.reconstructs()) gradient_pass(nlocal, nall);
+  // the kernel-gradient moments of the present positions, then (`reconstruct`) the
+  // gradients of the present state, on owned and ghost atoms
+  if (normalised_gradient) kernel_sums_pass<true>(nlocal, nall);
+  if (scheme.reconstructs()) kernel_sums_pass<false>(nlocal, nall);
 
   // threads (the /omp style): with `loop full` each writes only its own atoms; with
   // `loop half` each sums into a private buffer, thread 0 into the atom arrays.
@@ -275,14 +281,19 @@ template <Scheme S, bool R>
 void PairSPHSolid::pair_loop_full_kernel_r(int iifrom, int iito, const PairSink &out,
                                            NeighbourBatch &nb)
 {
+  // `gradient normalised` is compiled into its own copies: the default loop stays as it was
+  const bool n = normalised_gradient;
   switch (kernel.kind()) {
     case KernelKind::GAUSSIAN:
-      return pair_loop_full<S, KernelKind::GAUSSIAN, R>(iifrom, iito, out, nb);
+      return n ? pair_loop_full<S, KernelKind::GAUSSIAN, R, true>(iifrom, iito, out, nb)
+               : pair_loop_full<S, KernelKind::GAUSSIAN, R, false>(iifrom, iito, out, nb);
     case KernelKind::WENDLAND:
-      return pair_loop_full<S, KernelKind::WENDLAND, R>(iifrom, iito, out, nb);
+      return n ? pair_loop_full<S, KernelKind::WENDLAND, R, true>(iifrom, iito, out, nb)
+               : pair_loop_full<S, KernelKind::WENDLAND, R, false>(iifrom, iito, out, nb);
     case KernelKind::CUBIC:
     default:
-      return pair_loop_full<S, KernelKind::CUBIC, R>(iifrom, iito, out, nb);
+      return n ? pair_loop_full<S, KernelKind::CUBIC, R, true>(iifrom, iito, out, nb)
+               : pair_loop_full<S, KernelKind::CUBIC, R, false>(iifrom, iito, out, nb);
   }
 }
 
@@ -324,13 +335,15 @@ static void sum_lanes(const double (*lane)[SIMD_PAD], int nsum, double *sum)
    then one loop without branches over them, which the compiler vectorises;
    nothing is written to j.  The pair flux is the same function of the two
    states whichever atom computes it, so momentum is conserved to round-off. */
-template <Scheme S, KernelKind K, bool R>
+template <Scheme S, KernelKind K, bool R, bool N>
 void PairSPHSolid::pair_loop_full(int iifrom, int iito, const PairSink &out, NeighbourBatch &nb)
 {
   constexpr int NG = ReconGradient::NSUMS;
   constexpr int GV = ReconGradient::GRAD_V, GS = ReconGradient::GRAD_S;
   const double *rg = R ? rgrad[0] : nullptr;
   const double rth = scheme.recon.theta, rce = scheme.recon.central, rco = scheme.recon.compress;
+  const double *gm = N ? gmoment[0] : nullptr;
+  constexpr int NM = KernelMoment::N;
   constexpr bool SENSOR = S == Scheme::HYBRID;
   constexpr int NS = HybridSensor::NSUMS;
   double **x = atom->x;
@@ -435,6 +448,14 @@ void PairSPHSolid::pair_loop_full(int iifrom, int iito, const PairSink &out, Nei
         }
       }
 
+    /* `gradient normalised`: M_i^-1 + M_j^-1 into columns, for the same reason (reading
+       j's through its index in the loop below kept it from vectorising) */
+    double *__restrict nm[NM];
+    for (int c = 0; c < NM; c++) nm[c] = nb.column(NeighbourBatch::M0 + c);
+    if (N)
+      for (int k = 0; k < npad; k++)
+        for (int c = 0; c < NM; c++) nm[c][k] = gm[NM * i + c] + gm[NM * nj[k] + c];
+
     /* i's sums, one per SIMD lane: with `omp simd reduction` GCC 12 stored each of
        the 25 sums twice per iteration (the sums spill: AVX2 has 16 registers) */
     // clang-format off
@@ -453,7 +474,11 @@ void PairSPHSolid::pair_loop_full(int iifrom, int iito, const PairSink &out, Nei
         const double inv_r = 1.0 / r;
         const double e0 = ndx[k] * inv_r, e1 = ndy[k] * inv_r, e2 = ndz[k] * inv_r;
         const KernelValue kv = kern.evaluate_as<K>(r, ninv_h[k], namp[k]);
-        const double g = -kv.dwdr;
+        // `gradient normalised`: the pair's factor s_ij from i's and j's M^-1
+        const double g = N ? -kv.dwdr *
+                KernelMoment::pair_scale_of_sum(nm[0][k], nm[1][k], nm[2][k], nm[3][k], nm[4][k],
+                                                nm[5][k], e0, e1, e2)
+                           : -kv.dwdr;
         const double sj0 = aj.sigma[0], sj1 = aj.sigma[1], sj2 = aj.sigma[2], sj3 = aj.sigma[3],
                      sj4 = aj.sigma[4], sj5 = aj.sigma[5];
         const double vj0 = aj.v[0], vj1 = aj.v[1], vj2 = aj.v[2];
@@ -657,7 +682,9 @@ template <bool RZ> void PairSPHSolid::pair_loop_geometry(int iifrom, int iito, c
       const Vector3d e = d * (1.0 / r);
       const SmoothingKernel::Scale &ks = kscale_i[jtype];
       const KernelValue kv = kern.evaluate(r, ks);
-      const double g = -kv.dwdr;
+      const double g = normalised_gradient
+          ? -kv.dwdr * KernelMoment::pair_scale(gmoment[i], gmoment[j], e[0], e[1], e[2])
+          : -kv.dwdr;
 
       PairAtom aj_image;
       if (image) aj_image = reflected(pa[j]);
@@ -950,17 +977,22 @@ void PairSPHSolid::sensor_pass(int nlocal, int nall)
 }
 
 /* ----------------------------------------------------------------------
-   `reconstruct`: the corrected gradients of v and sigma of every owned atom
-   (sph_reconstruct.h) from the present state, then sent to the ghosts.  Only
-   pairs of one continuum count: across a slip contact or a `none` pair the
-   fields are not continuous.
+   the kernel sums computed from the present state before the pair loop, on
+   every owned atom, then sent to the ghosts:
+   - MOMENT_ONLY (`gradient normalised`): the first moment M of the kernel
+     gradient over all the neighbours an atom is coupled to, inverted
+     (sph_kernel_moment.h);
+   - otherwise (`reconstruct`): the corrected gradients of v and sigma
+     (sph_reconstruct.h), over pairs of one continuum only: across a slip
+     contact or a `none` pair the fields are not continuous.
 ------------------------------------------------------------------------- */
 
-void PairSPHSolid::gradient_pass(int nlocal, int nall)
+template <bool MOMENT_ONLY> void PairSPHSolid::kernel_sums_pass(int nlocal, int nall)
 {
-  constexpr int NG = ReconGradient::NSUMS;
+  constexpr int NS = MOMENT_ONLY ? (int) KernelMoment::N : (int) ReconGradient::NSUMS;
+  double **target = MOMENT_ONLY ? gmoment : rgrad;
   for (int i = 0; i < nall; i++)
-    for (int k = 0; k < NG; k++) rgrad[i][k] = 0.0;
+    for (int k = 0; k < NS; k++) target[i][k] = 0.0;
 
   double **x = atom->x;
   const int *type = atom->type;
@@ -972,13 +1004,13 @@ void PairSPHSolid::gradient_pass(int nlocal, int nall)
   if (loop_full && uniform_pairs) {
     switch (kernel_kind) {
       case KernelKind::GAUSSIAN:
-        gradient_sums_full<KernelKind::GAUSSIAN>(nthreads);
+        gradient_sums_full<KernelKind::GAUSSIAN, MOMENT_ONLY>(nthreads);
         break;
       case KernelKind::WENDLAND:
-        gradient_sums_full<KernelKind::WENDLAND>(nthreads);
+        gradient_sums_full<KernelKind::WENDLAND, MOMENT_ONLY>(nthreads);
         break;
       default:
-        gradient_sums_full<KernelKind::CUBIC>(nthreads);
+        gradient_sums_full<KernelKind::CUBIC, MOMENT_ONLY>(nthreads);
     }
   } else {
     // `loop full`: each atom writes only its own sums, so the atoms can be split over threads
@@ -992,50 +1024,62 @@ void PairSPHSolid::gradient_pass(int nlocal, int nall)
       const int *jlist = list->firstneigh[i];
       const int jnum = list->numneigh[i];
       const PairAtom &ai = pa[i];
-      double *si = rgrad[i];
       for (int jj = 0; jj < jnum; jj++) {
         const int j = jlist[jj] & NEIGHMASK;
-        const int jtype = type[j];
-        if (coupled[itype][jtype] != COUPLED_CONTINUUM) continue;
+        const int coupling = coupled[itype][type[j]];
+        if (MOMENT_ONLY ? !coupling : coupling != COUPLED_CONTINUUM) continue;
         const double d[3] = {x[j][0] - x[i][0], x[j][1] - x[i][1], x[j][2] - x[i][2]};
         const double r2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
-        if (r2 >= cutsq[itype][jtype]) continue;
+        if (r2 >= cutsq[itype][type[j]]) continue;
         const double r = std::sqrt(r2);
         const double e[3] = {d[0] / r, d[1] / r, d[2] / r};
-        const double g = -kernel.evaluate(r, kscale[itype * ntypes1 + jtype]).dwdr;
+        const double g = -kernel.evaluate(r, kscale[itype * ntypes1 + type[j]]).dwdr;
         const PairAtom &aj = pa[j];
+        // j's side (half list): the same differences and e, with i's volume
+        const bool j_side = !loop_full && (newton_pair || j < nlocal);
+        if (MOMENT_ONLY) {
+          const double wi = aj.volume * g, wj = ai.volume * g;
+          KernelMoment::accumulate(target[i], 1, wi * e[0], wi * e[1], wi * e[2], d[0], d[1],
+                                   d[2]);
+          if (j_side)
+            KernelMoment::accumulate(target[j], 1, wj * e[0], wj * e[1], wj * e[2], d[0], d[1],
+                                     d[2]);
+          continue;
+        }
         double dv[3], ds[6];
         for (int c = 0; c < 3; c++) dv[c] = aj.v[c] - ai.v[c];
         for (int c = 0; c < 6; c++) ds[c] = aj.sigma[c] - ai.sigma[c];
-        ReconGradient::accumulate(si, aj.volume * g, d, e, dv, ds);
-        // j's side (half list): the same differences and e, with i's volume
-        if (!loop_full && (newton_pair || j < nlocal))
-          ReconGradient::accumulate(rgrad[j], ai.volume * g, d, e, dv, ds);
+        ReconGradient::accumulate(target[i], aj.volume * g, d, e, dv, ds);
+        if (j_side) ReconGradient::accumulate(target[j], ai.volume * g, d, e, dv, ds);
       }
     }
   }
   if (newton_pair && !loop_full) {
-    comm_mode = COMM_GRAD_SUMS;
-    comm->reverse_comm(this, NG);
+    comm_mode = MOMENT_ONLY ? COMM_MOMENT_SUMS : COMM_GRAD_SUMS;
+    comm->reverse_comm(this, NS);
   }
   const int dim = domain->dimension;
   for (int i = 0; i < nlocal; i++) {
-    double raw[NG];
-    for (int k = 0; k < NG; k++) raw[k] = rgrad[i][k];
-    ReconGradient::finish(raw, dim, rgrad[i]);
+    double raw[NS];
+    for (int k = 0; k < NS; k++) raw[k] = target[i][k];
+    if (MOMENT_ONLY)
+      KernelMoment::invert(raw, dim, target[i]);
+    else
+      ReconGradient::finish(raw, dim, target[i]);
   }
-  comm_mode = COMM_GRAD;
-  comm->forward_comm(this, ReconGradient::NGRAD);
+  comm_mode = MOMENT_ONLY ? COMM_MOMENT : COMM_GRAD;
+  comm->forward_comm(this, MOMENT_ONLY ? (int) KernelMoment::N : (int) ReconGradient::NGRAD);
 }
 
 /* the gradient sums of `loop full` with one h for all pairs, vectorised like the pair
    loop: the neighbours within the cutoff packed (sph_neighbour_gather.h), padded
    (NeighbourBatch::pad_to_simd), one sum per SIMD lane.  The
    scalar loop above evaluated the kernel through its run-time switch and was as
-   expensive as the pair loop itself. */
-template <KernelKind K> void PairSPHSolid::gradient_sums_full(int nthreads)
+   expensive as the pair loop itself.  MOMENT_ONLY: just the moment M, into gmoment. */
+template <KernelKind K, bool MOMENT_ONLY> void PairSPHSolid::gradient_sums_full(int nthreads)
 {
-  constexpr int NG = ReconGradient::NSUMS;
+  constexpr int NG = MOMENT_ONLY ? (int) KernelMoment::N : (int) ReconGradient::NSUMS;
+  double **target = MOMENT_ONLY ? gmoment : rgrad;
   if (list->inum == 0) return;
   const double *x0 = atom->x[0];
   const int *type = atom->type;
@@ -1080,6 +1124,12 @@ template <KernelKind K> void PairSPHSolid::gradient_sums_full(int nthreads)
         const double r = std::sqrt(nr2[k]);
         const double inv_r = 1.0 / r;
         const double g = -kern.evaluate_as<K>(r, inv_h, amp).dwdr;
+        if (MOMENT_ONLY) {
+          const double we = aj.volume * g * inv_r;
+          KernelMoment::accumulate(&lane[0][l], SIMD_PAD, we * ndx[k], we * ndy[k], we * ndz[k],
+                                   ndx[k], ndy[k], ndz[k]);
+          continue;
+        }
         ReconGradient::accumulate_strided(
             &lane[0][l], SIMD_PAD, aj.volume * g, ndx[k], ndy[k], ndz[k], ndx[k] * inv_r,
             ndy[k] * inv_r, ndz[k] * inv_r, aj.v[0] - ai.v[0], aj.v[1] - ai.v[1], aj.v[2] - ai.v[2],
@@ -1087,7 +1137,7 @@ template <KernelKind K> void PairSPHSolid::gradient_sums_full(int nthreads)
             aj.sigma[3] - ai.sigma[3], aj.sigma[4] - ai.sigma[4], aj.sigma[5] - ai.sigma[5]);
       }
     }
-    sum_lanes(lane, NG, rgrad[i]);
+    sum_lanes(lane, NG, target[i]);
   }
 }
 
@@ -1237,6 +1287,7 @@ void PairSPHSolid::grow_scratch()
   if (scheme.uses_sensor()) memory->grow(sums, nmax, HybridSensor::NSUMS, "pair:sums");
   if (astress_eps > 0.0) memory->grow(astress, nmax, 6, "pair:astress");
   if (scheme.reconstructs()) memory->grow(rgrad, nmax, ReconGradient::NSUMS, "pair:rgrad");
+  if (normalised_gradient) memory->grow(gmoment, nmax, KernelMoment::N, "pair:gmoment");
 }
 
 /* ----------------------------------------------------------------------
@@ -1255,6 +1306,7 @@ void PairSPHSolid::settings(int narg, char **arg)
   astress_eps = 0.0;
   rz = false;
   loop_full_wanted = true;
+  normalised_gradient = false;
   bool chi_given = false, av_given = false;
   double compression = -1.0;    // of reconstruct superbee; < 0: not given
 
@@ -1332,6 +1384,14 @@ void PairSPHSolid::settings(int narg, char **arg)
         error->all(FLERR, "Pair style sph/solid: compression must be in [1, 2], got {}",
                    arg[iarg + 1]);
       iarg += 2;
+    } else if (key == "gradient") {
+      need(iarg, 1);
+      const std::string g = arg[iarg + 1];
+      if (g != "kernel" && g != "normalised")
+        error->all(FLERR,
+                   "Pair style sph/solid: unknown gradient '{}' (expected kernel or normalised)", g);
+      normalised_gradient = g == "normalised";
+      iarg += 2;
     } else if (key == "loop") {
       need(iarg, 1);
       const std::string l = arg[iarg + 1];
@@ -1358,6 +1418,8 @@ void PairSPHSolid::settings(int narg, char **arg)
   }
   if (scheme.recon.enabled() && rz)
     error->all(FLERR, "Pair style sph/solid: reconstruct is not available with geometry rz");
+  if (normalised_gradient && rz)
+    error->all(FLERR, "Pair style sph/solid: gradient normalised is not available with geometry rz");
   if (chi_given && scheme.scheme != Scheme::HYBRIDIZED && comm->me == 0)
     error->warning(FLERR, "Pair style sph/solid: chi is used only by scheme hybridized");
   if (av_given && scheme.scheme != Scheme::VISCOUS && comm->me == 0)
@@ -1379,6 +1441,10 @@ void PairSPHSolid::set_comm_sizes()
   if (scheme.reconstructs()) {
     comm_forward = std::max(comm_forward, (int) ReconGradient::NGRAD);
     comm_reverse = std::max(comm_reverse, (int) ReconGradient::NSUMS);
+  }
+  if (normalised_gradient) {
+    comm_forward = std::max(comm_forward, (int) KernelMoment::N);
+    comm_reverse = std::max(comm_reverse, (int) KernelMoment::N);
   }
 }
 
@@ -1605,6 +1671,11 @@ int PairSPHSolid::pack_forward_comm(int n, int *list, double *buf, int, int *)
       for (int c = 0; c < ReconGradient::NGRAD; c++) buf[m++] = rgrad[list[k]][c];
     return m;
   }
+  if (comm_mode == COMM_MOMENT) {
+    for (int k = 0; k < n; k++)
+      for (int c = 0; c < KernelMoment::N; c++) buf[m++] = gmoment[list[k]][c];
+    return m;
+  }
   for (int k = 0; k < n; k++) {
     const int j = list[k];
     buf[m++] = state.rho[j];
@@ -1626,6 +1697,11 @@ void PairSPHSolid::unpack_forward_comm(int n, int first, double *buf)
   if (comm_mode == COMM_GRAD) {
     for (int i = first; i < first + n; i++)
       for (int c = 0; c < ReconGradient::NGRAD; c++) rgrad[i][c] = buf[m++];
+    return;
+  }
+  if (comm_mode == COMM_MOMENT) {
+    for (int i = first; i < first + n; i++)
+      for (int c = 0; c < KernelMoment::N; c++) gmoment[i][c] = buf[m++];
     return;
   }
   for (int i = first; i < first + n; i++) {
@@ -1653,6 +1729,11 @@ int PairSPHSolid::pack_reverse_comm(int n, int first, double *buf)
       for (int c = 0; c < ReconGradient::NSUMS; c++) buf[m++] = rgrad[i][c];
     return m;
   }
+  if (comm_mode == COMM_MOMENT_SUMS) {
+    for (int i = first; i < first + n; i++)
+      for (int c = 0; c < KernelMoment::N; c++) buf[m++] = gmoment[i][c];
+    return m;
+  }
   const bool rates = comm_mode == COMM_RATES;
   const bool use_sensor = scheme.uses_sensor();
   for (int i = first; i < first + n; i++) {
@@ -1674,6 +1755,11 @@ void PairSPHSolid::unpack_reverse_comm(int n, int *list, double *buf)
   if (comm_mode == COMM_GRAD_SUMS) {
     for (int k = 0; k < n; k++)
       for (int c = 0; c < ReconGradient::NSUMS; c++) rgrad[list[k]][c] += buf[m++];
+    return;
+  }
+  if (comm_mode == COMM_MOMENT_SUMS) {
+    for (int k = 0; k < n; k++)
+      for (int c = 0; c < KernelMoment::N; c++) gmoment[list[k]][c] += buf[m++];
     return;
   }
   const bool rates = comm_mode == COMM_RATES;
@@ -1701,5 +1787,6 @@ double PairSPHSolid::memory_usage()
   if (drdr) bytes += (double) nmax * sizeof(double);
   if (astress) bytes += 6.0 * nmax * sizeof(double);
   if (rgrad) bytes += (double) ReconGradient::NSUMS * nmax * sizeof(double);
+  if (gmoment) bytes += (double) KernelMoment::N * nmax * sizeof(double);
   return bytes;
 }

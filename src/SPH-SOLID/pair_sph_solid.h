@@ -102,6 +102,10 @@ class PairSPHSolid : public Pair {
   // `reconstruct`: per atom the raw gradient sums, then the gradients of v and sigma
   // (ReconGradient, sph_reconstruct.h); owned atoms computed, ghosts communicated
   double **rgrad;
+  // `gradient normalised`: per atom the first moment M of the kernel gradient, then
+  // M^-1 (KernelMoment, sph_kernel_moment.h); owned atoms computed, ghosts communicated
+  bool normalised_gradient;
+  double **gmoment;
 
   // where the sums of one thread go (raw arrays, atom index * stride)
   struct PairSink {
@@ -126,7 +130,11 @@ class PairSPHSolid : public Pair {
   struct NeighbourBatch {
     // PV, PT (reconstruct): the changes of j's velocity and traction over x_j - x_i
     // that j's gradients predict
-    enum { DX, DY, DZ, R2, INV_H, AMP, H, FX, FY, FZ, PV0, PV1, PV2, PT0, PT1, PT2, NCOLUMNS };
+    // M0 .. M5 (gradient normalised): M_i^-1 + M_j^-1 (KernelMoment)
+    enum {
+      DX, DY, DZ, R2, INV_H, AMP, H, FX, FY, FZ, PV0, PV1, PV2, PT0, PT1, PT2,
+      M0, M1, M2, M3, M4, M5, NCOLUMNS
+    };
     std::vector<double> data;    // NCOLUMNS columns of length `capacity`
     // the neighbours' atom indices, 64-bit: with 32-bit ones GCC vectorises the loop 8
     // lanes wide (two AVX2 registers per double), and its 25 sums no longer fit
@@ -144,7 +152,7 @@ class PairSPHSolid : public Pair {
 
   void pair_loop(int iifrom, int iito, const PairSink &out, NeighbourBatch &nb);
   template <bool RZ> void pair_loop_geometry(int iifrom, int iito, const PairSink &out);
-  template <SPHSolid::Scheme S, SPHSolid::KernelKind K, bool R>
+  template <SPHSolid::Scheme S, SPHSolid::KernelKind K, bool R, bool N>
   void pair_loop_full(int iifrom, int iito, const PairSink &out, NeighbourBatch &nb);
   template <SPHSolid::Scheme S, bool R>
   void pair_loop_full_kernel_r(int iifrom, int iito, const PairSink &out, NeighbourBatch &nb);
@@ -164,8 +172,8 @@ class PairSPHSolid : public Pair {
   void check_axisymmetric_positions();
   double sensor_chi(int i) const;
   void sensor_pass(int nlocal, int nall);
-  void gradient_pass(int nlocal, int nall);
-  template <SPHSolid::KernelKind K> void gradient_sums_full(int nthreads);
+  template <bool MOMENT_ONLY> void kernel_sums_pass(int nlocal, int nall);
+  template <SPHSolid::KernelKind K, bool MOMENT_ONLY> void gradient_sums_full(int nthreads);
   void read_material(int type, const std::string &file, const std::string &name);
 };
 

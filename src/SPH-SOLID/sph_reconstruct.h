@@ -40,6 +40,8 @@
 #ifndef SPHSOLID_RECONSTRUCT_H
 #define SPHSOLID_RECONSTRUCT_H
 
+#include "sph_kernel_moment.h"
+
 #include <cmath>
 #include <string>
 
@@ -162,12 +164,7 @@ struct ReconGradient {
     add_outer_row(sums, stride, GRAD_S + 9, ds3, we0, we1, we2);
     add_outer_row(sums, stride, GRAD_S + 12, ds4, we0, we1, we2);
     add_outer_row(sums, stride, GRAD_S + 15, ds5, we0, we1, we2);
-    sums[(M + 0) * stride] += d0 * we0;
-    sums[(M + 1) * stride] += d1 * we1;
-    sums[(M + 2) * stride] += d2 * we2;
-    sums[(M + 3) * stride] += d0 * we1;
-    sums[(M + 4) * stride] += d0 * we2;
-    sums[(M + 5) * stride] += d1 * we2;
+    KernelMoment::accumulate(sums + M * stride, stride, we0, we1, we2, d0, d1, d2);
   }
 
   /* the corrected gradients (27 values into grad) from the raw sums; dim 2:
@@ -176,39 +173,20 @@ struct ReconGradient {
      pair falls back to first order.  Returns false in that case. */
   static bool finish(const double *sums, int dim, double *grad)
   {
-    double m[3][3] = {{sums[M + 0], sums[M + 3], sums[M + 4]},
-                      {sums[M + 3], sums[M + 1], sums[M + 5]},
-                      {sums[M + 4], sums[M + 5], sums[M + 2]}};
-    if (dim == 2) {
-      m[0][2] = m[1][2] = m[2][0] = m[2][1] = 0.0;
-      m[2][2] = 1.0;
-    }
-    const double det = m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) -
-        m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
-        m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
-    const double scale = std::fabs(m[0][0]) + std::fabs(m[1][1]) + std::fabs(m[2][2]);
-    // det of a well-conditioned M is of order (trace / 3)^3; in 2d the z entry is 1
-    const double ref = dim == 2 ? std::pow(0.5 * (scale - 1.0), 2) : std::pow(scale / 3.0, 3);
-    if (!(std::fabs(det) > 1.0e-6 * ref) || !std::isfinite(det)) {
+    double inv[KernelMoment::N];
+    if (!KernelMoment::invert(sums + M, dim, inv)) {
       for (int k = 0; k < NGRAD; k++) grad[k] = 0.0;
       return false;
     }
-    double inv[3][3];
-    const double id = 1.0 / det;
-    inv[0][0] = (m[1][1] * m[2][2] - m[1][2] * m[2][1]) * id;
-    inv[0][1] = (m[0][2] * m[2][1] - m[0][1] * m[2][2]) * id;
-    inv[0][2] = (m[0][1] * m[1][2] - m[0][2] * m[1][1]) * id;
-    inv[1][0] = (m[1][2] * m[2][0] - m[1][0] * m[2][2]) * id;
-    inv[1][1] = (m[0][0] * m[2][2] - m[0][2] * m[2][0]) * id;
-    inv[1][2] = (m[0][2] * m[1][0] - m[0][0] * m[1][2]) * id;
-    inv[2][0] = (m[1][0] * m[2][1] - m[1][1] * m[2][0]) * id;
-    inv[2][1] = (m[0][1] * m[2][0] - m[0][0] * m[2][1]) * id;
-    inv[2][2] = (m[0][0] * m[1][1] - m[0][1] * m[1][0]) * id;
+    using KM = KernelMoment;
+    const double c[3][3] = {{inv[KM::XX], inv[KM::XY], inv[KM::XZ]},
+                            {inv[KM::XY], inv[KM::YY], inv[KM::YZ]},
+                            {inv[KM::XZ], inv[KM::YZ], inv[KM::ZZ]}};
     // each row r of raw sums: grad_b = sum_c r_c inv[c][b]
     for (int row = 0; row < 9; row++) {
       const double *r = sums + 3 * row;
       for (int b = 0; b < 3; b++)
-        grad[3 * row + b] = r[0] * inv[0][b] + r[1] * inv[1][b] + r[2] * inv[2][b];
+        grad[3 * row + b] = r[0] * c[0][b] + r[1] * c[1][b] + r[2] * c[2][b];
       if (dim == 2) grad[3 * row + 2] = 0.0;
     }
     return true;
