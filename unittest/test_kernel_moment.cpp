@@ -57,8 +57,10 @@ TEST(KernelMoment, SquareLatticeIsIsotropicWithTheLatticeFactor)
     KernelKind kind;
     double h, a;
   };
-  for (const Case &c : {Case{KernelKind::WENDLAND, 1.3, 0.97392}, Case{KernelKind::CUBIC, 1.3, 1.01054},
-                        Case{KernelKind::GAUSSIAN, 1.0, 0.99564}}) {
+  const Case cases[] = {{KernelKind::WENDLAND, 1.3, 0.97392},
+                        {KernelKind::CUBIC, 1.3, 1.01054},
+                        {KernelKind::GAUSSIAN, 1.0, 0.99564}};
+  for (const Case &c : cases) {
     const SmoothingKernel k(c.kind, 2);
     const std::vector<double> m = moment(k, c.h, square_lattice(4));
     EXPECT_NEAR(m[KernelMoment::XX], c.a, 5e-5) << kernel_name(c.kind);

@@ -65,9 +65,9 @@ PairSPHSolid::PairSPHSolid(LAMMPS *lmp) :
     Pair(lmp), kernel_kind(KernelKind::GAUSSIAN), h_global(0.0), astress_eps(0.0), rz(false),
     htype(nullptr), hpair(nullptr), coupled(nullptr), comm_mode(COMM_STATE), nmax(0),
     pressure(nullptr), soundspeed(nullptr), spacing(nullptr), intact(nullptr), vgrad(nullptr),
-    drdr(nullptr), sums(nullptr), astress(nullptr), rgrad(nullptr), normalised_gradient(false), gmoment(nullptr),
-    threaded(false),
-    loop_full_wanted(true), loop_full(false), uniform_pairs(false)
+    drdr(nullptr), sums(nullptr), astress(nullptr), rgrad(nullptr), normalised_gradient(false),
+    gmoment(nullptr), threaded(false), loop_full_wanted(true), loop_full(false),
+    uniform_pairs(false)
 {
   restartinfo = 0;
   single_enable = 0;
@@ -1026,14 +1026,15 @@ template <bool MOMENT_ONLY> void PairSPHSolid::kernel_sums_pass(int nlocal, int 
       const PairAtom &ai = pa[i];
       for (int jj = 0; jj < jnum; jj++) {
         const int j = jlist[jj] & NEIGHMASK;
-        const int coupling = coupled[itype][type[j]];
+        const int jtype = type[j];
+        const int coupling = coupled[itype][jtype];
         if (MOMENT_ONLY ? !coupling : coupling != COUPLED_CONTINUUM) continue;
         const double d[3] = {x[j][0] - x[i][0], x[j][1] - x[i][1], x[j][2] - x[i][2]};
         const double r2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
-        if (r2 >= cutsq[itype][type[j]]) continue;
+        if (r2 >= cutsq[itype][jtype]) continue;
         const double r = std::sqrt(r2);
         const double e[3] = {d[0] / r, d[1] / r, d[2] / r};
-        const double g = -kernel.evaluate(r, kscale[itype * ntypes1 + type[j]]).dwdr;
+        const double g = -kernel.evaluate(r, kscale[itype * ntypes1 + jtype]).dwdr;
         const PairAtom &aj = pa[j];
         // j's side (half list): the same differences and e, with i's volume
         const bool j_side = !loop_full && (newton_pair || j < nlocal);
@@ -1389,7 +1390,8 @@ void PairSPHSolid::settings(int narg, char **arg)
       const std::string g = arg[iarg + 1];
       if (g != "kernel" && g != "normalised")
         error->all(FLERR,
-                   "Pair style sph/solid: unknown gradient '{}' (expected kernel or normalised)", g);
+                   "Pair style sph/solid: unknown gradient '{}' (expected kernel or normalised)",
+                   g);
       normalised_gradient = g == "normalised";
       iarg += 2;
     } else if (key == "loop") {
@@ -1419,7 +1421,8 @@ void PairSPHSolid::settings(int narg, char **arg)
   if (scheme.recon.enabled() && rz)
     error->all(FLERR, "Pair style sph/solid: reconstruct is not available with geometry rz");
   if (normalised_gradient && rz)
-    error->all(FLERR, "Pair style sph/solid: gradient normalised is not available with geometry rz");
+    error->all(FLERR,
+               "Pair style sph/solid: gradient normalised is not available with geometry rz");
   if (chi_given && scheme.scheme != Scheme::HYBRIDIZED && comm->me == 0)
     error->warning(FLERR, "Pair style sph/solid: chi is used only by scheme hybridized");
   if (av_given && scheme.scheme != Scheme::VISCOUS && comm->me == 0)
