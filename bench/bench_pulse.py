@@ -56,6 +56,7 @@ class PulseRun:
     kernel: str
     res: int
     hfac: float = math.nan
+    options: str = ""    # pair_style keywords of this configuration (e.g. gradient normalised)
     status: str = "error"
     message: str = ""
     time: float = math.nan
@@ -76,7 +77,7 @@ class PulseRun:
 
     @property
     def key(self):
-        return (self.scheme, self.kernel, self.hfac)
+        return (self.scheme, self.kernel, self.hfac, self.options)
 
     @property
     def label(self):
@@ -84,7 +85,9 @@ class PulseRun:
 
     @property
     def tag(self):
-        return f"pulse_{self.scheme}_{self.kernel}_h{self.hfac:g}_r{self.res}".replace(".", "p")
+        opts = ("_" + self.options.replace(" ", "-")) if self.options else ""
+        return f"pulse_{self.scheme}_{self.kernel}_h{self.hfac:g}{opts}_r{self.res}".replace(
+            ".", "p")
 
     @property
     def cost_s(self):
@@ -95,9 +98,13 @@ class PulseRun:
 
 
 def config_label(key):
-    scheme, kernel, hfac = key
+    scheme, kernel, hfac, options = key
     extra = "" if math.isclose(hfac, KERNEL_HFAC[kernel]) else f" h={hfac:g}dx"
-    return f"{scheme}/{kernel}{extra}"
+    return f"{scheme}/{kernel}{extra}" + (f" {options}" if options else "")
+
+
+# the pair_style keyword that divides the lattice factor out (doc/pair_sph_solid.rst)
+NORMALISED = "gradient normalised"
 
 
 def material():
@@ -117,7 +124,12 @@ def command(args, r, prefix, log):
         repr(args.width), "-var", "travel", repr(args.travel), "-var", "rho0",
         repr(mat.rho0), "-var", "bulk", repr(mat.bulk), "-var", "shear", repr(mat.shear),
         "-var", "out", prefix, "-var", "potentials", bl.REPO / "potentials", "-log", log,
-        "-nocite")] + (["-var", "options", args.pair_options] if args.pair_options else [])
+        "-nocite")] + (["-var", "options", opts] if (opts := run_options(args, r)) else [])
+
+
+def run_options(args, r):
+    """The pair_style keywords of run r: --pair-options, then the configuration's own."""
+    return " ".join(o for o in (args.pair_options, r.options) if o)
 
 
 def exact_velocity(y, t, length, amp, width, c):
@@ -240,17 +252,19 @@ def lattice_speed_factor(kernel, hfac):
     return a
 
 
-def order_rows(results, res_list):
+def order_rows(results, res_list, pair_options=""):
     rows = []
     for key in configs(results):
-        scheme, kernel, hfac = key
+        scheme, kernel, hfac, options = key
         pts = series(results, key)
         shape = series(results, key, "l1_shape")
         cells = {n: e for n, e in pts}
         p_fine, p_shape = slope(pts[-2:]), slope(shape[-2:])
         finest = [r for r in results if r.key == key and r.status == "ok" and r.res == max(n for n, _ in pts)] if pts else []
         speed = finest[0].speed_pct if finest else math.nan
-        predicted = 100.0 * (lattice_speed_factor(kernel, hfac) - 1.0)
+        # with the normalised gradient the lattice factor is divided out
+        normalised = NORMALISED in (options + " " + pair_options)
+        predicted = 0.0 if normalised else 100.0 * (lattice_speed_factor(kernel, hfac) - 1.0)
         hybrid = [r for r in results if r.key == key and r.status == "ok" and r.scheme in ("hybrid", "hybridized")]
         chi = (f"{max(r.chi_max for r in hybrid):.2f} / "
                f"{max(r.chi_mean for r in hybrid):.3f}") if hybrid else "-"
@@ -322,7 +336,7 @@ def plot_orders(results, res_list, path):
 
 def plot_profiles(results, res, path):
     runs = [r for r in results if r.res == res and r.kernel == "gaussian" and r.status == "ok"
-            and math.isclose(r.hfac, KERNEL_HFAC["gaussian"])]
+            and math.isclose(r.hfac, KERNEL_HFAC["gaussian"]) and not r.options]
     if not runs:
         return False
     fig, ax = plt.subplots(figsize=(8, 4.2))
@@ -361,6 +375,9 @@ def parse_args(argv):
                         "(default gaussian:1.5; --quick none)")
     parser.add_argument("--extra-schemes", nargs="+", default=["none", "viscous", "hybrid"],
                         choices=SCHEMES)
+    parser.add_argument("--normalised-schemes", nargs="*", choices=SCHEMES,
+                        help=f"schemes also run with `{NORMALISED}`, every kernel "
+                        "(default none hybrid; --quick none)")
     parser.add_argument("--amp", type=float, default=1.0e-4,
                         help="velocity amplitude / c_L (default %(default)g)")
     parser.add_argument("--width", type=float, default=0.1,
@@ -386,6 +403,8 @@ def parse_args(argv):
     args.kernels = args.kernels or (["gaussian"] if args.quick else list(KERNELS))
     if args.extra is None:
         args.extra = [] if args.quick else ["gaussian:1.5"]
+    if args.normalised_schemes is None:
+        args.normalised_schemes = [] if args.quick else ["none", "hybrid"]
     try:
         args.extra = [(k, float(h)) for k, h in (e.split(":") for e in args.extra)]
     except ValueError:
@@ -423,6 +442,8 @@ def main(argv=None):
     results = [PulseRun(s, k, n) for k in args.kernels for s in args.schemes for n in args.res]
     results += [PulseRun(s, k, n, hfac=h) for k, h in args.extra for s in args.extra_schemes
                 for n in args.res]
+    results += [PulseRun(s, k, n, options=NORMALISED) for k in args.kernels
+                for s in args.normalised_schemes for n in args.res]
     print(f"{len(results)} runs, res {args.res}, amp {args.amp:g} c_L, {args.jobs} at a time",
           flush=True)
     try:
@@ -442,7 +463,7 @@ def main(argv=None):
 def report(args, results, machine, digest, mtime, started, elapsed, argv, commit, run_args):
     for key, value in run_args.items():
         setattr(args, key, value)
-    orders = order_rows(results, args.res)
+    orders = order_rows(results, args.res, args.pair_options)
     print("\n" + bl.text_table(order_header(args.res), orders))
     args.plots.mkdir(parents=True, exist_ok=True)
     plot_path = args.plots / "pulse_orders.png"
@@ -471,7 +492,10 @@ def report(args, results, machine, digest, mtime, started, elapsed, argv, commit
         f"res {args.res[0]}), A = {args.amp:g} c_L = {args.amp * c:.3g} m/s, run until the "
         f"pulse has travelled {args.travel:g} column lengths, `fix sph/solid cfl "
         f"{args.cfl:g}`, every kernel at its default h/dx (gaussian 1, wendland and cubic "
-        f"1.3).  Exact solution: the initial pulse translated by c_L t.  L1 errors are "
+        f"1.3); rows marked `{NORMALISED}` add that pair_style keyword (the kernel gradient "
+        f"scaled so that its first moment along each pair is one: the lattice factor that "
+        f"sets the wave speed is divided out, and the predicted speed error is 0).  "
+        f"Exact solution: the initial pulse translated by c_L t.  L1 errors are "
         f"sum |f - f_exact| / sum |f_exact| over all particles (the error in units of the "
         f"pulse); p is the slope of log L1 against log dx, over all resolutions (fit) and "
         f"between the two finest (the asymptotic order).  chi of the hybrid schemes: the "

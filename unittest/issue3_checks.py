@@ -84,12 +84,11 @@ def pulse(args, c):
     # plain equations converge at second order.  wendland h = 1.3 dx measured L1(v)
     # 0.0131 / 0.00314 / 0.000661 at res 100 / 200 / 400 (p = 2.07, 2.25), speed error
     # +0.001 % (-2.61 % without)
-    na = bench_pulse.parse_args(common(args, ["--quick", "--pair-options", "gradient normalised"]))
-    na.outdir = Path(na.outdir) / "normalised"
-    nruns = [bench_pulse.PulseRun("none", "wendland", n) for n in (100, 200, 400)]
-    bench_pulse.run_sweep(na, nruns, echo=False)
+    nruns = [bench_pulse.PulseRun("none", "wendland", n, options=bench_pulse.NORMALISED)
+             for n in (100, 200, 400)]
+    bench_pulse.run_sweep(pa, nruns, echo=False)
     for r in nruns:
-        c.true(f"{r.label} gradient normalised res {r.res} ran", r.status == "ok", r.message)
+        c.true(f"{r.label} res {r.res} ran", r.status == "ok", r.message)
     if not all(r.status == "ok" for r in nruns):
         return
     c.within("none/wendland gradient normalised res 400: speed error [%]", nruns[-1].speed_pct,
