@@ -155,8 +155,7 @@ def sph_command(args, r, prefix, log):
     command[command.index("speed") + 1] = repr(speed)    # the problem's speed, not the case's
     if not r.default_hfac:
         command += ["-var", "hfac", repr(r.hfac)]
-    if args.pair_options:
-        command += ["-var", "options", args.pair_options]
+    command += bl.options_vars(args.pair_options)
     return [str(c) for c in command] + ["-nocite"]
 
 
@@ -456,9 +455,7 @@ def parse_args(argv):
                         help="MACHDYN kernel supports in spacings (default 3.0 2.6; "
                         "--quick 3.0)")
     parser.add_argument("--no-machdyn", action="store_true")
-    parser.add_argument("--pair-options", default="",
-                        help="more pair_style keywords for every sph/solid run, e.g. "
-                        "'reconstruct minmod' (in.riemann's `options` variable)")
+    bl.add_pair_options_argument(parser, "in.riemann", "reconstruct minmod")
     parser.add_argument("--dim", type=int, choices=(2, 3), default=2,
                         help="2: plane strain column (default), 3: 3x3 periodic column")
     parser.add_argument("--jobs", type=int, default=1,

@@ -122,8 +122,8 @@ def command(args, r, log):
         "-var", "nh", args.nh, "-var", "nclamp", args.nclamp, "-var", "vtip",
         repr(args.vf * bulk_sound_speed()), "-var", "tend",
         repr(args.periods * thin_plate_period()), "-var", "every", args.every,
-        "-var", "material", MATERIAL, "-var", "file", MATERIAL_FILE, "-log", log, "-nocite")] + (
-            ["-var", "options", args.pair_options] if args.pair_options else [])
+        "-var", "material", MATERIAL, "-var", "file", MATERIAL_FILE, "-log", log,
+        "-nocite")] + bl.options_vars(args.pair_options)
 
 
 def measure(r, t, tip):
@@ -238,9 +238,7 @@ def parse_args(argv):
     parser.add_argument("--vf", type=float, default=V_F, help="tip speed / c0 (0.01)")
     parser.add_argument("--cfl", type=float, default=0.3)
     parser.add_argument("--every", type=int, default=200, help="thermo interval")
-    parser.add_argument("--pair-options", default="",
-                        help="more pair_style keywords for every run, e.g. 'gradient "
-                        "normalised' (in.cantilever's `options` variable)")
+    bl.add_pair_options_argument(parser, "in.cantilever")
     parser.add_argument("--jobs", type=int, default=1, choices=(1, 2))
     parser.add_argument("--report-only", action="store_true")
     parser.add_argument("--lmp", type=Path, default=bl.DEFAULT_LMP)

@@ -124,7 +124,7 @@ def command(args, r, prefix, log):
         repr(args.width), "-var", "travel", repr(args.travel), "-var", "rho0",
         repr(mat.rho0), "-var", "bulk", repr(mat.bulk), "-var", "shear", repr(mat.shear),
         "-var", "out", prefix, "-var", "potentials", bl.REPO / "potentials", "-log", log,
-        "-nocite")] + (["-var", "options", opts] if (opts := run_options(args, r)) else [])
+        "-nocite")] + bl.options_vars(run_options(args, r))
 
 
 def run_options(args, r):
@@ -385,9 +385,7 @@ def parse_args(argv):
     parser.add_argument("--travel", type=float, default=0.5,
                         help="distance run / column length (default %(default)g)")
     parser.add_argument("--cfl", type=float, default=0.3)
-    parser.add_argument("--pair-options", default="",
-                        help="more pair_style keywords for every run, e.g. 'reconstruct mc' "
-                        "(in.pulse's `options` variable)")
+    bl.add_pair_options_argument(parser, "in.pulse", "reconstruct mc")
     parser.add_argument("--jobs", type=int, default=1, choices=(1, 2))
     parser.add_argument("--keep-dumps", action="store_true")
     parser.add_argument("--report-only", action="store_true",

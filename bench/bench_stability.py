@@ -97,8 +97,7 @@ def command(args, s, cfl, log):
         "-var", "scheme", s.scheme, "-var", "kernel", s.kernel, "-var", "hfac",
         repr(KERNEL_HFAC[s.kernel]), "-var", "cfl", repr(cfl), "-var", "steps", args.steps,
         "-var", "every", args.every, "-var", "potentials", bl.REPO / "potentials",
-        "-log", log, "-nocite")] + (["-var", "options", args.pair_options]
-                                    if args.pair_options else [])
+        "-log", log, "-nocite")] + bl.options_vars(args.pair_options)
 
 
 def judge(args, t, done):
@@ -256,9 +255,7 @@ def parse_args(argv):
     parser.add_argument("--cfl-max", type=float, default=6.4)
     parser.add_argument("--energy-tol", type=float, default=0.01)
     parser.add_argument("--speed-tol", type=float, default=1.5)
-    parser.add_argument("--pair-options", default="",
-                        help="more pair_style keywords for every run, e.g. 'gradient "
-                        "normalised' (in.stability's `options` variable)")
+    bl.add_pair_options_argument(parser, "in.stability")
     parser.add_argument("--jobs", type=int, default=1, choices=(1, 2))
     parser.add_argument("--report-only", action="store_true")
     parser.add_argument("--lmp", type=Path, default=bl.DEFAULT_LMP)

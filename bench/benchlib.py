@@ -76,6 +76,19 @@ def last_error(output):
     return (errors or lines or ["no output"])[-1]
 
 
+def add_pair_options_argument(parser, input_name, example="gradient normalised"):
+    """--pair-options: more pair_style keywords for every sph/solid run, passed to the
+    input `input_name` as its `options` variable (options_vars)."""
+    parser.add_argument("--pair-options", default="",
+                        help=f"more pair_style keywords for every sph/solid run, e.g. "
+                        f"'{example}' ({input_name}'s `options` variable)")
+
+
+def options_vars(options):
+    """The -var arguments that hand pair_style keywords to an input (none: nothing)."""
+    return ["-var", "options", options] if options else []
+
+
 def plugin_snapshot(plugin_dir, dest_dir):
     """Copy the plugin to dest_dir, so that a rebuild during the sweep cannot change
     what is measured half-way; returns (directory to use, md5, mtime string)."""

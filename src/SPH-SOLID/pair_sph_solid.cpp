@@ -1004,13 +1004,13 @@ template <bool MOMENT_ONLY> void PairSPHSolid::kernel_sums_pass(int nlocal, int 
   if (loop_full && uniform_pairs) {
     switch (kernel_kind) {
       case KernelKind::GAUSSIAN:
-        gradient_sums_full<KernelKind::GAUSSIAN, MOMENT_ONLY>(nthreads);
+        kernel_sums_full<KernelKind::GAUSSIAN, MOMENT_ONLY>(nthreads);
         break;
       case KernelKind::WENDLAND:
-        gradient_sums_full<KernelKind::WENDLAND, MOMENT_ONLY>(nthreads);
+        kernel_sums_full<KernelKind::WENDLAND, MOMENT_ONLY>(nthreads);
         break;
       default:
-        gradient_sums_full<KernelKind::CUBIC, MOMENT_ONLY>(nthreads);
+        kernel_sums_full<KernelKind::CUBIC, MOMENT_ONLY>(nthreads);
     }
   } else {
     // `loop full`: each atom writes only its own sums, so the atoms can be split over threads
@@ -1077,7 +1077,7 @@ template <bool MOMENT_ONLY> void PairSPHSolid::kernel_sums_pass(int nlocal, int 
    (NeighbourBatch::pad_to_simd), one sum per SIMD lane.  The
    scalar loop above evaluated the kernel through its run-time switch and was as
    expensive as the pair loop itself.  MOMENT_ONLY: just the moment M, into gmoment. */
-template <KernelKind K, bool MOMENT_ONLY> void PairSPHSolid::gradient_sums_full(int nthreads)
+template <KernelKind K, bool MOMENT_ONLY> void PairSPHSolid::kernel_sums_full(int nthreads)
 {
   constexpr int NG = MOMENT_ONLY ? (int) KernelMoment::N : (int) ReconGradient::NSUMS;
   double **target = MOMENT_ONLY ? gmoment : rgrad;

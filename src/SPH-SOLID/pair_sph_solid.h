@@ -173,7 +173,7 @@ class PairSPHSolid : public Pair {
   double sensor_chi(int i) const;
   void sensor_pass(int nlocal, int nall);
   template <bool MOMENT_ONLY> void kernel_sums_pass(int nlocal, int nall);
-  template <SPHSolid::KernelKind K, bool MOMENT_ONLY> void gradient_sums_full(int nthreads);
+  template <SPHSolid::KernelKind K, bool MOMENT_ONLY> void kernel_sums_full(int nthreads);
   void read_material(int type, const std::string &file, const std::string &name);
 };
 
